@@ -1,0 +1,24 @@
+// Momentum of the liquid, weighted by the liquid fraction. The Sp term
+// removes the continuity residual so that the equation stays consistent with
+// d(alphac)/dt + div(alphaPhic) = 0 between pressure corrections.
+
+fvVectorMatrix UEqn
+(
+    fvm::ddt(alphac, U)
+  + fvm::div(alphaPhic, U)
+  - fvm::Sp(fvc::ddt(alphac) + fvc::div(alphaPhic), U)
+  + turbulence->divDevRhoReff(U)
+ ==
+    fvOptions(alphac, U)
+);
+
+UEqn.relax();
+
+fvOptions.constrain(UEqn);
+
+if (pimple.momentumPredictor())
+{
+    solve(UEqn == -fvc::grad(p));
+
+    fvOptions.correct(U);
+}

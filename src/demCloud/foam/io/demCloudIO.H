@@ -1,0 +1,69 @@
+/*---------------------------------------------------------------------------*\
+    demFoam: CFD-DEM for OpenFOAM v1912
+    License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    Reading and writing DEM particles in OpenFOAM's lagrangian layout.
+
+    demParticleColumns is the exchange format between the DEM kernel's
+    storage and OpenFOAM's I/O: one plain array per quantity. Writing locates
+    every particle in this processor's part of the mesh; a particle outside it
+    is a fatal error naming the particle (nothing is dropped silently).
+
+SourceFiles
+    demCloudIO.C
+\*---------------------------------------------------------------------------*/
+
+#ifndef demCloudIO_H
+#define demCloudIO_H
+
+#include "fvMesh.H"
+#include "DynamicList.H"
+
+namespace Foam
+{
+
+//- One array per particle quantity (all of the same length)
+struct demParticleColumns
+{
+    DynamicList<vector> position;
+    DynamicList<vector> U;
+    DynamicList<vector> omega;
+    DynamicList<scalar> d;
+    DynamicList<label> speciesId;
+    DynamicList<label> origProcId;
+    DynamicList<label> origId;
+
+    label size() const { return position.size(); }
+
+    void append
+    (
+        const vector& x,
+        const vector& u,
+        const vector& w,
+        scalar diameter,
+        label species,
+        label origProc,
+        label id
+    );
+
+    void clear();
+};
+
+
+//- Write the particles as cloud 'cloudName' at the mesh's current time.
+//  Each processor writes its own particles (they must lie in its cells).
+void writeDemCloud
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    const demParticleColumns& particles
+);
+
+//- Read cloud 'cloudName' at the mesh's current time (this processor's part);
+//  an absent cloud gives no particles.
+demParticleColumns readDemCloud(const fvMesh& mesh, const word& cloudName);
+
+} // End namespace Foam
+
+#endif

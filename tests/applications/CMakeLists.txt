@@ -1,0 +1,7 @@
+# Applications: scripted case runs that assert on their results
+set(dir "${CMAKE_CURRENT_SOURCE_DIR}/demPimpleFoam")
+dem_add_script_test(demPimpleFoam.planeChannel.serial "${dir}/planeChannel.sh" LABELS case)
+add_test(NAME demPimpleFoam.planeChannel.np2 COMMAND bash "${dir}/planeChannel.sh" 2)
+set_tests_properties(demPimpleFoam.planeChannel.np2 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
+add_test(NAME demPimpleFoam.planeChannel.np4 COMMAND bash "${dir}/planeChannel.sh" 4)
+set_tests_properties(demPimpleFoam.planeChannel.np4 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
