@@ -5,3 +5,5 @@ add_test(NAME demPimpleFoam.planeChannel.np2 COMMAND bash "${dir}/planeChannel.s
 set_tests_properties(demPimpleFoam.planeChannel.np2 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
 add_test(NAME demPimpleFoam.planeChannel.np4 COMMAND bash "${dir}/planeChannel.sh" 4)
 set_tests_properties(demPimpleFoam.planeChannel.np4 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
+add_test(NAME demPimpleFoam.planeChannel.uniformAlphac COMMAND bash "${dir}/planeChannel.sh" 1 0.5)
+set_tests_properties(demPimpleFoam.planeChannel.uniformAlphac PROPERTIES LABELS case TIMEOUT 600)

@@ -33,23 +33,15 @@ volScalarField alphac
         "alphac",
         runTime.timeName(),
         mesh,
-        alphacGiven ? IOobject::MUST_READ : IOobject::NO_READ,
+        IOobject::READ_IF_PRESENT,
         alphacGiven ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
     ),
     mesh,
     dimensionedScalar("one", dimless, 1.0),
     zeroGradientFvPatchScalarField::typeName
 );
-if (alphacGiven)
-{
-    alphac = volScalarField
-    (
-        IOobject("alphac", runTime.timeName(), mesh, IOobject::MUST_READ),
-        mesh
-    );
-}
 Info<< "Liquid fraction alphac: "
-    << (alphacGiven ? "read from " + runTime.timeName() + "/alphac" : word("uniform 1"))
+    << (alphacGiven ? "read from " + runTime.timeName() + "/alphac" : "uniform 1").c_str()
     << ", range " << gMin(alphac) << " .. " << gMax(alphac) << nl << endl;
 
 surfaceScalarField alphacf("alphacf", fvc::interpolate(alphac));
