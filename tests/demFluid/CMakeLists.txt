@@ -1,0 +1,6 @@
+# demFluid: fluid-side run-time objects (fvOptions)
+set(dir "${CMAKE_CURRENT_SOURCE_DIR}/fvOptions")
+add_test(NAME demOscillatingPressureGradient.reversalTimes COMMAND bash "${dir}/oscillatingChannel.sh")
+set_tests_properties(demOscillatingPressureGradient.reversalTimes PROPERTIES LABELS case TIMEOUT 600)
+add_test(NAME demOscillatingPressureGradient.reversalTimes.np2 COMMAND bash "${dir}/oscillatingChannel.sh" 2)
+set_tests_properties(demOscillatingPressureGradient.reversalTimes.np2 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
