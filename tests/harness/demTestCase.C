@@ -107,7 +107,6 @@ Foam::demTest::foamCase::~foamCase()
 {
     mesh_.reset();
     runTime_.reset();
-    args_.reset();
 }
 
 
@@ -115,22 +114,11 @@ Foam::Time& Foam::demTest::foamCase::runTime()
 {
     if (!runTime_)
     {
-        // argList keeps pointers into argv: keep the strings alive here
-        static std::string prog = "demTest";
-        static std::string caseOpt = "-case";
-        static std::string caseDir;
-        caseDir = dir();
-        static char* argv[4];
-        argv[0] = &prog[0];
-        argv[1] = &caseOpt[0];
-        argv[2] = &caseDir[0];
-        argv[3] = nullptr;
-        int argc = 3;
-        char** argvp = argv;
-
-        argList::noBanner();
-        args_.reset(new argList(argc, argvp, true, true, false));
-        runTime_.reset(new Time(Time::controlDictName, *args_));
+        const fileName caseDir(dir());
+        runTime_.reset
+        (
+            new Time(Time::controlDictName, caseDir.path(), fileName(caseDir.name()))
+        );
     }
     return *runTime_;
 }

@@ -71,12 +71,12 @@ public:
 };
 
 
-//- A temporary case plus lazily built argList, Time and fvMesh
+//- A temporary case plus lazily built Time and fvMesh (the process's one
+//  argList is made by the harness main)
 class foamCase
 :
     public temporaryCase
 {
-    std::unique_ptr<argList> args_;
     std::unique_ptr<Time> runTime_;
     std::unique_ptr<fvMesh> mesh_;
 
@@ -85,7 +85,7 @@ public:
     explicit foamCase(const std::string& fixtureName);
     ~foamCase();
 
-    //- The run time of the case (argList built on first use)
+    //- The run time of the case (built on first use)
     Time& runTime();
 
     //- The mesh of the case (its polyMesh must exist: run blockMesh first)

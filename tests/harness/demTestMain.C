@@ -8,6 +8,7 @@ Description
     can assert that bad input is refused with a clear message.
 \*---------------------------------------------------------------------------*/
 
+#include "argList.H"
 #include "error.H"
 #include "IOstreams.H"
 
@@ -19,6 +20,14 @@ int main(int argc, char** argv)
 
     Foam::FatalError.throwExceptions();
     Foam::FatalIOError.throwExceptions();
+
+    // One argList for the whole process (its destructor ends the process
+    // through UPstream::exit, so it is never destroyed). Cases are opened by
+    // their path (demTestCase.H), not through -case.
+    Foam::argList::noBanner();
+    Foam::argList::noParallel();
+    Foam::argList::noFunctionObjects();
+    new Foam::argList(argc, argv);
 
     return RUN_ALL_TESTS();
 }

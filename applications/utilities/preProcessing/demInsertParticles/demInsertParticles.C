@@ -26,6 +26,7 @@ Usage
 #include "demSpeciesDict.H"
 #include "demRandomInsertion.H"
 #include "demCloudIO.H"
+#include "cloud.H"
 
 int main(int argc, char *argv[])
 {

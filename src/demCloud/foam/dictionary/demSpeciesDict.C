@@ -6,6 +6,7 @@
 #include "demSpeciesDict.H"
 #include "demErrors.H"
 #include "Pair.H"
+#include "HashTable.H"
 
 Foam::scalar Foam::readPositiveScalar(const dictionary& dict, const word& keyword)
 {
@@ -60,9 +61,18 @@ Foam::dem::speciesParams Foam::readDemSpecies(const dictionary& dict)
     }
     catch (const dem::parameterError& err)
     {
+        // The kernel names its struct members; the user wrote dictionary keywords
+        static const HashTable<word> keywordOf
+        {
+            {"youngsModulus", "E"}, {"poissonRatio", "nu"},
+            {"restitution", "e"}, {"friction", "mu"},
+            {"diameterMin", "diameterRange"}, {"diameterMax", "diameterRange"}
+        };
+        const word keyword = keywordOf.lookup(err.keyword(), err.keyword());
         FatalIOErrorInFunction(dict)
-            << "Species " << s.name << ": " << err.what()
-            << exit(FatalIOError);
+            << "Species " << s.name << ": keyword '" << keyword << "' = "
+            << err.value().c_str() << " is out of range: allowed "
+            << err.allowed().c_str() << exit(FatalIOError);
     }
     return s;
 }

@@ -82,7 +82,9 @@ Foam::demParticleColumns Foam::readDemCloud
     const word& cloudName
 )
 {
+    // The constructor reads the positions; the other fields follow
     Cloud<demParcel> cloud(mesh, cloudName, false);
+    demParcel::readFields(cloud);
 
     demParticleColumns particles;
     for (const demParcel& p : cloud)

@@ -31,7 +31,7 @@ run "$work/parallel" reconstructPar -withZero
 import sys, os, glob
 sys.path.insert(0, os.path.join(os.environ["DEM_PROJECT_DIR"], "tests", "tools"))
 import numpy as np
-from foamFieldIO import read_cloud_field
+from foamFieldIO import read_cloud_field, read_cloud_positions
 s, p, np_ = sys.argv[1], sys.argv[2], int(sys.argv[3])
 def cloud(case):
     d = f"{case}/0/lagrangian/demCloud"
@@ -39,9 +39,10 @@ def cloud(case):
     order = np.argsort(ids)
     sp = read_cloud_field(f"{d}/speciesId").astype(int)[order]
     dd = read_cloud_field(f"{d}/d")[order]
-    return ids[order], sp, dd
-ids_s, sp_s, d_s = cloud(s)
-ids_p, sp_p, d_p = cloud(p)
+    x = read_cloud_positions(f"{d}/positions")[order]
+    return ids[order], sp, dd, x
+ids_s, sp_s, d_s, x_s = cloud(s)
+ids_p, sp_p, d_p, x_p = cloud(p)
 ok = True
 if len(ids_s) != 300 or not np.array_equal(ids_s, np.arange(300)):
     print("FAIL: serial cloud has", len(ids_s), "particles or ids not 0..299"); ok = False
@@ -49,21 +50,28 @@ if not np.array_equal(ids_s, ids_p):
     print("FAIL: reconstructed ids differ from serial"); ok = False
 elif not (np.array_equal(sp_s, sp_p) and np.array_equal(d_s, d_p)):
     print("FAIL: species or diameters differ"); ok = False
+else:
+    dx = np.abs(x_s - x_p).max()
+    print(f"max |x_serial - x_parallel| = {dx:.2e} m")
+    if dx > 1e-12:
+        print("FAIL: positions differ"); ok = False
 # particles per processor add up, none duplicated
 counts = [len(read_cloud_field(f"{p}/processor{i}/0/lagrangian/demCloud/origId")) for i in range(np_)]
 print("particles per processor:", counts)
 if sum(counts) != 300 or min(counts) == 0:
     print("FAIL: processor counts", counts); ok = False
-# foamToVTK wrote the cloud with every particle
-vtk = glob.glob(f"{s}/VTK/lagrangian/demCloud/*.vtk") + glob.glob(f"{s}/VTK/lagrangian/demCloud_*.vtk")
+# foamToVTK wrote the cloud (v1912: VTK/lagrangian/<cloud>/<cloud>_<index>.vtp) with every particle
+import re
+vtk = glob.glob(f"{s}/VTK/lagrangian/demCloud/*.vt[pk]")
 if not vtk:
-    print("FAIL: foamToVTK wrote no lagrangian file:", os.listdir(f"{s}/VTK")); ok = False
+    print("FAIL: foamToVTK wrote no lagrangian file"); ok = False
 else:
-    txt = open(vtk[0], errors="ignore").read()
-    import re
-    m = re.search(r"POINTS\s+(\d+)", txt)
+    txt = open(vtk[0], errors="ignore").read(4000)
+    m = re.search(r"NumberOfPoints='(\d+)'", txt) or re.search(r"POINTS\s+(\d+)", txt)
     if not m or int(m.group(1)) != 300:
         print("FAIL: VTK cloud has", m.group(1) if m else "no", "points"); ok = False
+    else:
+        print("foamToVTK: 300 particles in", os.path.relpath(vtk[0], s))
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
 PY

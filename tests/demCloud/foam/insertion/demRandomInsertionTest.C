@@ -59,9 +59,9 @@ TEST(demRandomInsertion, placesTheRequestedParticlesWithoutOverlap)
     EXPECT_EQ(n0, 150);
     EXPECT_EQ(n1, 150);
     // origId is the insertion index: unique and dense
-    std::vector<label> ids(p.origId.begin(), p.origId.end());
-    std::sort(ids.begin(), ids.end());
-    for (label i = 0; i < label(ids.size()); ++i) EXPECT_EQ(ids[i], i);
+    labelList ids(p.origId);
+    Foam::sort(ids);
+    forAll(ids, i) EXPECT_EQ(ids[i], i);
 }
 
 
