@@ -1,0 +1,112 @@
+/*---------------------------------------------------------------------------*\
+    demFoam: CFD-DEM for OpenFOAM v1912
+    License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Class
+    Foam::demCloud
+
+Description
+    The DEM particles of a case on its OpenFOAM mesh: reads
+    constant/demCloudProperties, builds the kernel's demSystem (species, wall
+    materials, contact model, the walls from the mesh's wall patches,
+    gravity from constant/g), reads the particles of the cloud at the start
+    time (written by demInsertParticles or a previous run), advances them
+    over each time step of the case and writes them at write times in the
+    lagrangian layout.
+
+    \verbatim
+    cloudName       demCloud;             // lagrangian/<cloudName>
+    contactModel    linearSpringDashpot;  // or hertzMindlin
+    timeStep        1e-5;                 // DEM step [s]
+    timeStepRatio   10;                   // require timeStep <= t_c/ratio
+    autoSubStep     no;                   // yes: sub-step instead of refusing
+    skinFactor      0.1;                  // Verlet skin / largest diameter
+    characteristicVelocity 1;             // [m/s] for kn from E and Hertz t_c
+    fluidDensity    0;                    // [kg/m3] buoyancy (0: none)
+    species { ... }                       // demSpeciesDict.H
+    wallMaterials { ... }                 // demWallPatches.H
+    walls { ... }
+    insertion { ... }                     // demRandomInsertion.H
+    \endverbatim
+
+    Log lines at every write: simulated time, DEM steps done, particles,
+    contacts, kinetic energy, wall time per simulated second and the
+    estimated wall time left.
+
+SourceFiles
+    demCloud.C
+\*---------------------------------------------------------------------------*/
+
+#ifndef demCloud_H
+#define demCloud_H
+
+#include "fvMesh.H"
+#include "IOdictionary.H"
+#include "clockTime.H"
+#include "demCloudIO.H"
+#include "demSystem.H"
+
+#include <memory>
+#include <vector>
+
+namespace Foam
+{
+
+class demCloud
+{
+    // Private data
+
+        const fvMesh& mesh_;
+        IOdictionary dict_;
+        word cloudName_;
+        std::vector<dem::speciesParams> species_;
+        std::unique_ptr<dem::demSystem> system_;
+        scalar timeStep_;
+
+        //- Wall-clock accounting for the progress report
+        clockTime clock_;
+        scalar wallTime_;
+        scalar simulatedSinceStart_;
+
+
+    // Private Member Functions
+
+        dem::demSettings readSettings() const;
+
+        //- Particles of the cloud at the current time into the system
+        void readParticles();
+
+
+public:
+
+    //- Construct from the mesh; reads the dictionary and the particles
+    explicit demCloud(const fvMesh& mesh);
+
+    demCloud(const demCloud&) = delete;
+    void operator=(const demCloud&) = delete;
+
+
+    // Member functions
+
+        const word& name() const { return cloudName_; }
+        const dictionary& dict() const { return dict_; }
+        const std::vector<dem::speciesParams>& species() const { return species_; }
+        dem::demSystem& system() { return *system_; }
+        const dem::demSystem& system() const { return *system_; }
+
+        //- Number of particles on all processors
+        label nParticlesGlobal() const;
+
+        //- Advance the particles over the current time step of the case
+        void evolve();
+
+        //- This processor's particles as columns (ghosts excluded)
+        demParticleColumns columns() const;
+
+        //- Write the particles at the current time; report progress
+        void write();
+};
+
+} // End namespace Foam
+
+#endif
