@@ -9,3 +9,13 @@ add_test(NAME demInsertParticles.decomposedEqualsSerial.np2
     COMMAND bash "${dir}/insertion/decomposedInsertion.sh" 2)
 set_tests_properties(demInsertParticles.decomposedEqualsSerial.np2
     PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
+foreach(np 2 4)
+    add_test(NAME demParticleFoam.decomposedEqualsSerial.np${np}
+        COMMAND bash "${dir}/parallel/decomposedDEM.sh" ${np})
+    set_tests_properties(demParticleFoam.decomposedEqualsSerial.np${np}
+        PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
+endforeach()
+add_test(NAME demParticleFoam.restartContinues COMMAND bash "${dir}/cloud/restart.sh")
+set_tests_properties(demParticleFoam.restartContinues PROPERTIES LABELS case TIMEOUT 600)
+add_test(NAME demParticleFoam.restartContinues.np2 COMMAND bash "${dir}/cloud/restart.sh" 2)
+set_tests_properties(demParticleFoam.restartContinues.np2 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)

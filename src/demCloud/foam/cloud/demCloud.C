@@ -24,6 +24,14 @@ Foam::vector toVector(const Foam::dem::vec3& v)
     return Foam::vector(v[0], v[1], v[2]);
 }
 
+// 64-bit keys travel as two 32-bit labels (bit patterns kept)
+Foam::label high32(std::uint64_t k) { return Foam::label(std::int32_t(std::uint32_t(k >> 32))); }
+Foam::label low32(std::uint64_t k) { return Foam::label(std::int32_t(std::uint32_t(k))); }
+std::uint64_t join64(Foam::label hi, Foam::label lo)
+{
+    return (std::uint64_t(std::uint32_t(hi)) << 32) | std::uint64_t(std::uint32_t(lo));
+}
+
 } // End anonymous namespace
 
 
@@ -77,6 +85,7 @@ Foam::dem::demSettings Foam::demCloud::readSettings() const
 void Foam::demCloud::readParticles()
 {
     const demParticleColumns p = readDemCloud(mesh_, cloudName_);
+    restartForces_ = returnReduce(p.force.size() == p.size() && p.size() > 0, orOp<bool>());
     for (label i = 0; i < p.size(); ++i)
     {
         const label s = p.speciesId[i];
@@ -87,11 +96,29 @@ void Foam::demCloud::readParticles()
                 << cloudName_ << " has speciesId " << s << "; the case has "
                 << species_.size() << " species" << exit(FatalError);
         }
-        system_->addParticle
+        const dem::particleId id = dem::makeParticleId(p.origProcId[i], p.origId[i]);
+        const std::size_t k = system_->addParticle
         (
-            dem::makeParticleId(p.origProcId[i], p.origId[i]), s, p.d[i],
-            toVec3(p.position[i]), toVec3(p.U[i]), toVec3(p.omega[i])
+            id, s, p.d[i], toVec3(p.position[i]), toVec3(p.U[i]), toVec3(p.omega[i])
         );
+        if (p.force.size() == p.size())
+        {
+            system_->particles().f[k] = toVec3(p.force[i]);
+            system_->particles().torque[k] = toVec3(p.torque[i]);
+        }
+        if (p.history.size() == p.size() && p.history[i].size())
+        {
+            std::vector<dem::historyRecord> records(p.history[i].size());
+            const labelList& k = p.historyKeys[i];
+            forAll(p.history[i], r)
+            {
+                records[r].kind = k[5*r];
+                records[r].a = join64(k[5*r + 1], k[5*r + 2]);
+                records[r].b = join64(k[5*r + 3], k[5*r + 4]);
+                records[r].hist = toVec3(p.history[i][r]);
+            }
+            system_->importHistory(id, records);
+        }
     }
 }
 
@@ -114,6 +141,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     species_(readDemSpeciesList(dict_)),
     system_(),
     timeStep_(readPositiveScalar(dict_, "timeStep")),
+    restartForces_(false),
     clock_(),
     wallTime_(0),
     simulatedSinceStart_(0)
@@ -130,13 +158,46 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     const HashTable<label> materials = readDemWallMaterials(dict_, table);
 
     system_.reset(new dem::demSystem(table, readSettings()));
-    addDemWallPatches(mesh_, dict_, materials, system_->walls());
+    wallMotions_ = addDemWallPatches(mesh_, dict_, materials, system_->walls());
+    applyDemWallMotions(wallMotions_, mesh_.time().value(), system_->walls());
 
     readParticles();
 
+    if (Pstream::parRun())
+    {
+        scalar dMax = 0;
+        for (const auto& sp : species_) dMax = max(dMax, sp.dMax());
+        const dem::demSettings& set = system_->settings();
+        const scalar skin = set.skin > 0 ? set.skin : set.skinFactor*dMax;
+        const scalar minHalo = dMax + skin;
+        const scalar halo = dict_.getOrDefault<scalar>("haloWidth", minHalo);
+        if (halo < minHalo*(1 - 1e-12))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Keyword 'haloWidth' = " << halo << " is out of range: "
+                << "allowed range [" << minHalo << ", inf) (largest particle "
+                << "diameter " << dMax << " + Verlet skin " << skin << ")"
+                << exit(FatalIOError);
+        }
+        exchange_.reset
+        (
+            new demProcessorExchange
+            (
+                mesh_, halo,
+                dict_.getOrDefault<bool>("checkParticlesEveryStep", false)
+            )
+        );
+        system_->setExchange(exchange_.get());
+        Info<< "demCloud " << cloudName_ << ": halo width " << halo
+            << " m, processor neighbours of the master "
+            << exchange_->neighbours() << endl;
+    }
+
     try
     {
-        const dem::stabilityReport& r = system_->initialise(timeStep_);
+        // A restart continues with the written forces (velocity Verlet)
+        const dem::stabilityReport& r =
+            system_->initialise(timeStep_, restartForces_);
         Info<< "demCloud " << cloudName_ << ": " << nParticlesGlobal()
             << " particles, " << species_.size() << " species, "
             << system_->walls().size() << " walls, contact model "
@@ -181,6 +242,11 @@ void Foam::demCloud::evolve()
 {
     const scalar deltaT = mesh_.time().deltaTValue();
     const scalar t0 = clock_.elapsedTime();
+    // walls start moving at the first step that begins at or after their start
+    applyDemWallMotions
+    (
+        wallMotions_, mesh_.time().value() - deltaT, system_->walls()
+    );
     try
     {
         system_->advance(deltaT);
@@ -203,6 +269,8 @@ Foam::demParticleColumns Foam::demCloud::columns() const
 {
     demParticleColumns c;
     const auto& P = system_->particles();
+    std::vector<std::vector<dem::historyRecord>> histories;
+    system_->historyByParticle(histories);
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         if (P.ghost[i]) continue;
@@ -212,6 +280,23 @@ Foam::demParticleColumns Foam::demCloud::columns() const
             2*P.radius[i], P.species[i],
             label(dem::origProcOf(P.id[i])), label(dem::origIdOf(P.id[i]))
         );
+        const std::vector<dem::historyRecord>& records = histories[i];
+        labelList keys(5*records.size());
+        vectorField values(records.size());
+        forAll(values, r)
+        {
+            const dem::historyRecord& h = records[r];
+            keys[5*r] = h.kind;
+            keys[5*r + 1] = high32(h.a);
+            keys[5*r + 2] = low32(h.a);
+            keys[5*r + 3] = high32(h.b);
+            keys[5*r + 4] = low32(h.b);
+            values[r] = toVector(h.hist);
+        }
+        c.historyKeys.append(keys);
+        c.history.append(values);
+        c.force.append(toVector(P.f[i]));
+        c.torque.append(toVector(P.torque[i]));
     }
     return c;
 }
@@ -219,6 +304,13 @@ Foam::demParticleColumns Foam::demCloud::columns() const
 
 void Foam::demCloud::write()
 {
+    // Between rebuilds a particle may be up to half a skin outside its
+    // processor's cells: migrate now, so that each processor writes its own
+    if (exchange_)
+    {
+        exchange_->rebuild(*system_);
+        system_->rebuildLists();
+    }
     writeDemCloud(mesh_, cloudName_, columns());
 
     const Time& time = mesh_.time();
@@ -236,5 +328,18 @@ void Foam::demCloud::write()
         << ", contacts " << contacts
         << ", kinetic energy " << ke << " J"
         << ", wall time per simulated s " << perSecond << " s"
-        << ", estimated time left " << left << " s" << endl;
+        << ", estimated time left " << left << " s";
+    if (exchange_)
+    {
+        // the share includes waiting for the neighbours: the busiest
+        // processor has the smallest share
+        const scalar share =
+            wallTime_ > 0 ? exchange_->exchangeTime()/wallTime_ : 0;
+        Info<< ", parallel exchange " << 100*returnReduce(share, minOp<scalar>())
+            << " .. " << 100*returnReduce(share, maxOp<scalar>())
+            << " % of the DEM time (over processors), "
+            << exchange_->nMigrated() << " migrations, "
+            << exchange_->nRebuilds() << " rebuilds";
+    }
+    Info<< endl;
 }

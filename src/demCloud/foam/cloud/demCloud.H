@@ -23,6 +23,10 @@ Description
     skinFactor      0.1;                  // Verlet skin / largest diameter
     characteristicVelocity 1;             // [m/s] for kn from E and Hertz t_c
     fluidDensity    0;                    // [kg/m3] buoyancy (0: none)
+    haloWidth       0.0073;               // parallel ghost range [m], at least
+                                          // largest diameter + skin (default)
+    checkParticlesEveryStep no;           // parallel: verify count, mass and
+                                          // ids every DEM step (else at rebuilds)
     species { ... }                       // demSpeciesDict.H
     wallMaterials { ... }                 // demWallPatches.H
     walls { ... }
@@ -45,6 +49,8 @@ SourceFiles
 #include "clockTime.H"
 #include "demCloudIO.H"
 #include "demSystem.H"
+#include "demProcessorExchange.H"
+#include "demWallPatches.H"
 
 #include <memory>
 #include <vector>
@@ -62,6 +68,15 @@ class demCloud
         std::vector<dem::speciesParams> species_;
         std::unique_ptr<dem::demSystem> system_;
         scalar timeStep_;
+
+        //- Wall motions with their start times
+        List<demScheduledMotion> wallMotions_;
+
+        //- Read forces of the last evaluation with the particles (restart)
+        bool restartForces_;
+
+        //- Migration and halo exchange (parallel runs only)
+        std::unique_ptr<demProcessorExchange> exchange_;
 
         //- Wall-clock accounting for the progress report
         clockTime clock_;

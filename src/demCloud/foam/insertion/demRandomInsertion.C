@@ -161,6 +161,13 @@ Foam::demParticleColumns Foam::insertDemParticlesRandomly
     const dictionary& counts = dict.subDict("particles");
     const label seed = dict.getOrDefault<label>("seed", 1);
     const vector U0 = dict.getOrDefault<vector>("U", Zero);
+    const scalar UFluct = dict.getOrDefault<scalar>("UFluctuation", 0);
+    if (UFluct < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'UFluctuation' = " << UFluct << " is out of range: "
+            << "allowed range [0, inf)" << exit(FatalIOError);
+    }
     const label maxAttempts =
         dict.getOrDefault<label>("maxAttemptsPerParticle", 10000);
 
@@ -248,6 +255,21 @@ Foam::demParticleColumns Foam::insertDemParticlesRandomly
 
     // Keep this processor's particles. Every sphere must lie inside the
     // mesh: its six extreme points are located on all processors together.
+    // Velocities: U plus a uniform random part in [-UFluctuation, +]^3, from
+    // their own sequence (the positions do not change with UFluctuation)
+    Random rndU(seed + 7919);
+    List<vector> u(x.size(), U0);
+    if (UFluct > 0)
+    {
+        for (vector& ui : u)
+        {
+            for (direction c = 0; c < 3; ++c)
+            {
+                ui[c] += UFluct*(2*rndU.sample01<scalar>() - 1);
+            }
+        }
+    }
+
     demParticleColumns particles;
     labelList found(6*x.size(), Zero);
     forAll(x, i)
@@ -256,11 +278,11 @@ Foam::demParticleColumns Foam::insertDemParticlesRandomly
         {
             vector dx = Zero;
             dx[c/2] = (c % 2 ? -r[i] : r[i]);
-            if (mesh.findCell(x[i] + dx) >= 0) found[6*i + c] = 1;
+            if (mesh.findCell(x[i] + dx, polyMesh::CELL_TETS) >= 0) found[6*i + c] = 1;
         }
-        if (mesh.findCell(x[i]) >= 0)
+        if (mesh.findCell(x[i], polyMesh::CELL_TETS) >= 0)
         {
-            particles.append(x[i], U0, Zero, 2*r[i], sp[i], 0, i);
+            particles.append(x[i], u[i], Zero, 2*r[i], sp[i], 0, i);
         }
     }
     Pstream::listCombineGather(found, plusEqOp<label>());

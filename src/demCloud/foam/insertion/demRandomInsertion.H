@@ -29,6 +29,7 @@ Description
         }
         particles   { N3 150; A3 150; }  // species name -> count
         U           (0 0 0);           // initial velocity (optional)
+        UFluctuation 0;                // + uniform random in [-a, a]^3 (optional)
         maxAttemptsPerParticle 10000;  // optional
     }
     \endverbatim

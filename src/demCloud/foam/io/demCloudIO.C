@@ -6,6 +6,8 @@
 #include "demCloudIO.H"
 #include "demParcel.H"
 #include "Cloud.H"
+#include "CompactIOField.H"
+#include "IOField.H"
 
 void Foam::demParticleColumns::append
 (
@@ -37,6 +39,10 @@ void Foam::demParticleColumns::clear()
     speciesId.clear();
     origProcId.clear();
     origId.clear();
+    historyKeys.clear();
+    history.clear();
+    force.clear();
+    torque.clear();
 }
 
 
@@ -52,7 +58,7 @@ void Foam::writeDemCloud
     forAll(particles.position, i)
     {
         const vector& x = particles.position[i];
-        const label celli = mesh.findCell(x);
+        const label celli = mesh.findCell(x, polyMesh::CELL_TETS);
         if (celli < 0)
         {
             FatalErrorInFunction
@@ -72,7 +78,66 @@ void Foam::writeDemCloud
         cloud.addParticle(p);
     }
 
+    // 17 significant digits in ASCII: every double reads back bit for bit
+    // (restarts and decompositions continue exactly)
+    const unsigned int precision = IOstream::defaultPrecision();
+    IOstream::defaultPrecision(max(precision, 17u));
+
     cloud.write();
+
+    // Forces of the last evaluation (restart)
+    label anyForce = particles.force.size() == particles.size() && particles.size() ? 1 : 0;
+    reduce(anyForce, maxOp<label>());
+    if (anyForce)
+    {
+        IOField<vector> f(cloud.fieldIOobject("f", IOobject::NO_READ), particles.size());
+        IOField<vector> t(cloud.fieldIOobject("torque", IOobject::NO_READ), particles.size());
+        if (particles.force.size() == particles.size())
+        {
+            forAll(f, i)
+            {
+                f[i] = particles.force[i];
+                t[i] = particles.torque[i];
+            }
+        }
+        f.write(particles.size() > 0);
+        t.write(particles.size() > 0);
+    }
+
+    // Contact history: one list per particle, in the cloud's order
+    const bool withHistory = particles.history.size() == particles.size();
+    if (withHistory && particles.historyKeys.size() != particles.size())
+    {
+        FatalErrorInFunction
+            << "Contact history keys and values differ in size"
+            << abort(FatalError);
+    }
+    label any = withHistory ? 1 : 0;
+    reduce(any, maxOp<label>());
+    if (any)
+    {
+        CompactIOField<labelField, label> keys
+        (
+            cloud.fieldIOobject("contactHistoryKeys", IOobject::NO_READ),
+            particles.size()
+        );
+        CompactIOField<vectorField, vector> values
+        (
+            cloud.fieldIOobject("contactHistory", IOobject::NO_READ),
+            particles.size()
+        );
+        if (withHistory)
+        {
+            forAll(keys, i)
+            {
+                keys[i] = particles.historyKeys[i];
+                values[i] = particles.history[i];
+            }
+        }
+        keys.write(particles.size() > 0);
+        values.write(particles.size() > 0);
+    }
+    IOstream::defaultPrecision(precision);
 }
 
 
@@ -91,9 +156,64 @@ Foam::demParticleColumns Foam::readDemCloud
     {
         particles.append
         (
-            p.position(), p.U(), p.omega(), p.d(), p.speciesId(),
+            p.exactPosition(), p.U(), p.omega(), p.d(), p.speciesId(),
             p.origProc(), p.origId()
         );
+    }
+
+    const bool valid = cloud.size();
+
+    // Forces of the last evaluation, if written
+    IOobject fIO(cloud.fieldIOobject("f", IOobject::MUST_READ));
+    label hasF = fIO.typeHeaderOk<IOField<vector>>(true) ? 1 : 0;
+    reduce(hasF, maxOp<label>());
+    if (hasF)
+    {
+        IOField<vector> f(fIO, valid);
+        IOField<vector> t(cloud.fieldIOobject("torque", IOobject::MUST_READ), valid);
+        if (f.size() != cloud.size() || t.size() != cloud.size())
+        {
+            FatalErrorInFunction
+                << f.objectPath() << ": f/torque have " << f.size() << "/" << t.size()
+                << " entries for " << cloud.size() << " particles"
+                << exit(FatalError);
+        }
+        particles.force.append(f);
+        particles.torque.append(t);
+    }
+
+    // Contact history, if the cloud has it
+    IOobject keysIO(cloud.fieldIOobject("contactHistoryKeys", IOobject::MUST_READ));
+    // (no class check: the file says labelFieldField, the class labelFieldCompactIOField)
+    label found = keysIO.typeHeaderOk<CompactIOField<labelField, label>>(false) ? 1 : 0;
+    reduce(found, maxOp<label>());
+    if (found)
+    {
+        CompactIOField<labelField, label> keys(keysIO, valid);
+        CompactIOField<vectorField, vector> values
+        (
+            cloud.fieldIOobject("contactHistory", IOobject::MUST_READ),
+            valid
+        );
+        if (keys.size() != cloud.size() || values.size() != cloud.size())
+        {
+            FatalErrorInFunction
+                << keys.objectPath() << ": contactHistoryKeys/contactHistory have " << keys.size()
+                << "/" << values.size() << " entries for " << cloud.size()
+                << " particles" << exit(FatalError);
+        }
+        forAll(keys, i)
+        {
+            if (keys[i].size() != 5*values[i].size())
+            {
+                FatalErrorInFunction
+                    << keys.objectPath() << ": particle " << i << ": "
+                    << keys[i].size() << " history keys for " << values[i].size()
+                    << " records (5 per record expected)" << exit(FatalError);
+            }
+            particles.historyKeys.append(keys[i]);
+            particles.history.append(values[i]);
+        }
     }
     return particles;
 }

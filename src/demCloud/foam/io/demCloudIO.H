@@ -34,6 +34,17 @@ struct demParticleColumns
     DynamicList<label> origProcId;
     DynamicList<label> origId;
 
+    //- Tangential contact history per particle (may be empty for all):
+    //  5 labels per record (kind, a high/low 32 bits, b high/low 32 bits,
+    //  see demExchange.H historyRecord) and the spring vector of each record
+    DynamicList<labelList> historyKeys;
+    DynamicList<vectorField> history;
+
+    //- Total force and torque of the last evaluation (optional): a restart
+    //  continues the velocity-Verlet step with them instead of recomputing
+    DynamicList<vector> force;
+    DynamicList<vector> torque;
+
     label size() const { return position.size(); }
 
     void append
@@ -53,6 +64,9 @@ struct demParticleColumns
 
 //- Write the particles as cloud 'cloudName' at the mesh's current time.
 //  Each processor writes its own particles (they must lie in its cells).
+//  The contact history, when given, goes to the per-particle list fields
+//  contactHistoryKeys (labelFieldCompactIOField) and contactHistory
+//  (vectorFieldCompactIOField), which decomposePar and reconstructPar carry.
 void writeDemCloud
 (
     const fvMesh& mesh,

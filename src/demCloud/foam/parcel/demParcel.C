@@ -26,5 +26,6 @@ Foam::demParcel::demParcel
     d_(d),
     U_(U),
     omega_(omega),
-    speciesId_(speciesId)
+    speciesId_(speciesId),
+    x_(position)
 {}

@@ -12,7 +12,7 @@ Description
 
     Used only to read and write clouds in the standard layout
     (<time>/lagrangian/<cloud>/{positions,coordinates,origProcId,origId,d,U,
-    omega,speciesId}) that decomposePar, reconstructPar, foamToVTK and
+    omega,speciesId,x}) that decomposePar, reconstructPar, foamToVTK and
     ParaView's reader understand. The DEM kernel keeps its particles in its
     own structure-of-arrays storage; no tracking is done through this class.
 
@@ -46,6 +46,12 @@ class demParcel
         vector U_;
         vector omega_;
         label speciesId_;
+
+        //- The exact position (the particle base keeps barycentric
+        //  coordinates, whose round trip changes the last bits): written as
+        //  field x and preferred on reading, so that decomposition,
+        //  reconstruction and restarts keep positions bit for bit
+        vector x_;
 
 
 public:
@@ -116,6 +122,7 @@ public:
         const vector& U() const { return U_; }
         const vector& omega() const { return omega_; }
         label speciesId() const { return speciesId_; }
+        const vector& exactPosition() const { return x_; }
 
 
     // I/O

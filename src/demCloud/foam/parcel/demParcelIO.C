@@ -9,7 +9,7 @@
 #include "IOstreams.H"
 
 // The extra fields are contiguous after the particle base: d_, U_, omega_,
-// speciesId_ (binary streaming writes them as one block)
+// speciesId_, x_ (binary streaming writes them as one block)
 const std::size_t Foam::demParcel::sizeofFields
 (
     sizeof(demParcel) - sizeof(particle)
@@ -28,13 +28,14 @@ Foam::demParcel::demParcel
     d_(0),
     U_(Zero),
     omega_(Zero),
-    speciesId_(-1)
+    speciesId_(-1),
+    x_(position())
 {
     if (readFields)
     {
         if (is.format() == IOstream::ASCII)
         {
-            is >> d_ >> U_ >> omega_ >> speciesId_;
+            is >> d_ >> U_ >> omega_ >> speciesId_ >> x_;
         }
         else
         {
@@ -64,6 +65,13 @@ void Foam::demParcel::readFields(Cloud<demParcel>& c)
     );
     c.checkFieldIOobject(c, speciesId);
 
+    // Exact positions: optional (clouds from other tools have none)
+    IOobject xIO(c.fieldIOobject("x", IOobject::MUST_READ));
+    label hasX = xIO.typeHeaderOk<IOField<vector>>(true) ? 1 : 0;
+    reduce(hasX, maxOp<label>());
+    IOField<vector> x(xIO, hasX && valid);
+    if (hasX) c.checkFieldIOobject(c, x);
+
     label i = 0;
     for (demParcel& p : c)
     {
@@ -71,6 +79,7 @@ void Foam::demParcel::readFields(Cloud<demParcel>& c)
         p.U_ = U[i];
         p.omega_ = omega[i];
         p.speciesId_ = speciesId[i];
+        p.x_ = hasX ? x[i] : p.position();
         ++i;
     }
 }
@@ -86,6 +95,7 @@ void Foam::demParcel::writeFields(const Cloud<demParcel>& c)
     IOField<vector> U(c.fieldIOobject("U", IOobject::NO_READ), np);
     IOField<vector> omega(c.fieldIOobject("omega", IOobject::NO_READ), np);
     IOField<label> speciesId(c.fieldIOobject("speciesId", IOobject::NO_READ), np);
+    IOField<vector> x(c.fieldIOobject("x", IOobject::NO_READ), np);
 
     label i = 0;
     for (const demParcel& p : c)
@@ -94,6 +104,7 @@ void Foam::demParcel::writeFields(const Cloud<demParcel>& c)
         U[i] = p.U_;
         omega[i] = p.omega_;
         speciesId[i] = p.speciesId_;
+        x[i] = p.x_;
         ++i;
     }
 
@@ -101,6 +112,7 @@ void Foam::demParcel::writeFields(const Cloud<demParcel>& c)
     U.write(np > 0);
     omega.write(np > 0);
     speciesId.write(np > 0);
+    x.write(np > 0);
 }
 
 
@@ -112,7 +124,8 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const demParcel& p)
             << token::SPACE << p.d_
             << token::SPACE << p.U_
             << token::SPACE << p.omega_
-            << token::SPACE << p.speciesId_;
+            << token::SPACE << p.speciesId_
+            << token::SPACE << p.x_;
     }
     else
     {

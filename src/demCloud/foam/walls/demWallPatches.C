@@ -8,7 +8,12 @@
 #include "demSpeciesDict.H"
 #include "wallPolyPatch.H"
 #include "mathematicalConstants.H"
-#include "mergePoints.H"
+#include "Tuple2.H"
+#include "Map.H"
+#include "labelIOList.H"
+#include "HashSet.H"
+
+#include <algorithm>
 
 namespace
 {
@@ -27,6 +32,123 @@ Foam::vector unitVector(const Foam::dictionary& dict, const Foam::word& key)
             << "Keyword '" << key << "' is a zero vector" << Foam::exit(Foam::FatalIOError);
     }
     return v/Foam::mag(v);
+}
+
+//- The faces of wall patch 'patchi' as a triangulated surface, numbered as
+//  in the undecomposed mesh (so that every decomposition evaluates the same
+//  triangles in the same order): in parallel the processors' faces and
+//  points are put back in their global order through the face and point
+//  addressing that decomposePar writes.
+Foam::dem::demTriSurface patchSurface(const Foam::fvMesh& mesh, Foam::label patchi)
+{
+    using namespace Foam;
+    const polyPatch& pp = mesh.boundaryMesh()[patchi];
+
+    // Global face label and global point labels of this processor's faces
+    labelList faceOrder(pp.size());
+    faceList faces(pp.size());
+    pointField pts(mesh.points());
+    labelList pointGlobal(identity(mesh.nPoints()));
+    forAll(pp, i) faceOrder[i] = pp.start() + i;
+
+    if (Pstream::parRun())
+    {
+        const fileName dir = mesh.time().path()/mesh.facesInstance()/polyMesh::meshSubDir;
+        IOobject faceIO
+        (
+            "faceProcAddressing", mesh.facesInstance(), polyMesh::meshSubDir,
+            mesh, IOobject::MUST_READ, IOobject::NO_WRITE, false
+        );
+        IOobject pointIO
+        (
+            "pointProcAddressing", mesh.facesInstance(), polyMesh::meshSubDir,
+            mesh, IOobject::MUST_READ, IOobject::NO_WRITE, false
+        );
+        label ok = faceIO.typeHeaderOk<labelIOList>(true)
+                && pointIO.typeHeaderOk<labelIOList>(true) ? 1 : 0;
+        reduce(ok, minOp<label>());
+        if (!ok)
+        {
+            FatalErrorInFunction
+                << "Wall patch " << pp.name() << ": the parallel DEM needs the "
+                << "faceProcAddressing and pointProcAddressing of decomposePar "
+                << "in " << dir << " to number the wall as the undecomposed "
+                << "mesh does" << exit(FatalError);
+        }
+        const labelIOList faceAddr(faceIO);
+        const labelIOList pointAddr(pointIO);
+        forAll(pp, i) faceOrder[i] = mag(faceAddr[pp.start() + i]) - 1;
+        pointGlobal = pointAddr;
+    }
+    forAll(pp, i)
+    {
+        const face& f = pp[i];
+        faces[i] = face(labelList(f.size()));
+        forAll(f, k) faces[i][k] = pointGlobal[f[k]];
+    }
+    // coordinates by global point label
+    List<Tuple2<label, point>> usedPoints;
+    {
+        labelHashSet used;
+        for (const face& f : pp) for (const label p : f) used.insert(p);
+        for (const label p : used.sortedToc())
+        {
+            usedPoints.append(Tuple2<label, point>(pointGlobal[p], pts[p]));
+        }
+    }
+
+    // All processors' parts, in global face order
+    List<labelList> procOrder(Pstream::nProcs());
+    List<faceList> procFaces(Pstream::nProcs());
+    List<List<Tuple2<label, point>>> procPoints(Pstream::nProcs());
+    procOrder[Pstream::myProcNo()] = faceOrder;
+    procFaces[Pstream::myProcNo()] = faces;
+    procPoints[Pstream::myProcNo()] = usedPoints;
+    Pstream::gatherList(procOrder);
+    Pstream::gatherList(procFaces);
+    Pstream::gatherList(procPoints);
+    Pstream::scatterList(procOrder);
+    Pstream::scatterList(procFaces);
+    Pstream::scatterList(procPoints);
+
+    Map<point> coords;
+    for (const auto& list : procPoints) for (const auto& t : list) coords.set(t.first(), t.second());
+    DynamicList<Tuple2<label, face>> all;
+    forAll(procFaces, proci)
+    {
+        forAll(procFaces[proci], i)
+        {
+            all.append(Tuple2<label, face>(procOrder[proci][i], procFaces[proci][i]));
+        }
+    }
+    std::sort
+    (
+        all.begin(), all.end(),
+        [](const Tuple2<label, face>& a, const Tuple2<label, face>& b)
+        { return a.first() < b.first(); }
+    );
+
+    // Points numbered by first appearance, as primitivePatch::localPoints
+    dem::demTriSurface surf;
+    Map<label> local;
+    for (const auto& t : all)
+    {
+        const face& f = t.second();
+        for (const label g : f)
+        {
+            if (local.insert(g, label(surf.points.size())))
+            {
+                surf.points.push_back(toVec3(coords[g]));
+            }
+        }
+        // fan from the first vertex: exact for planar faces
+        for (label k = 1; k + 1 < f.size(); ++k)
+        {
+            surf.triangles.push_back
+            ({{int(local[f[0]]), int(local[f[k]]), int(local[f[k + 1]])}});
+        }
+    }
+    return surf;
 }
 
 } // End anonymous namespace
@@ -108,7 +230,31 @@ Foam::dem::demWallMotion Foam::readDemWallMotion(const dictionary& dict)
 }
 
 
-void Foam::addDemWallPatches
+void Foam::applyDemWallMotions
+(
+    const List<demScheduledMotion>& motions,
+    scalar time,
+    dem::demWalls& walls
+)
+{
+    for (const demScheduledMotion& m : motions)
+    {
+        const dem::demWallMotion now =
+            time >= m.startTime ? m.motion : dem::demWallMotion();
+        switch (m.type)
+        {
+            case demScheduledMotion::kind::plane:
+                walls.planes[m.index].motion = now; break;
+            case demScheduledMotion::kind::cylinder:
+                walls.cylinders[m.index].motion = now; break;
+            case demScheduledMotion::kind::surface:
+                walls.surfaces[m.index].motion = now; break;
+        }
+    }
+}
+
+
+Foam::List<Foam::demScheduledMotion> Foam::addDemWallPatches
 (
     const fvMesh& mesh,
     const dictionary& cloudDict,
@@ -116,6 +262,7 @@ void Foam::addDemWallPatches
     dem::demWalls& walls
 )
 {
+    DynamicList<demScheduledMotion> scheduled;
     const dictionary& wallsDict = cloudDict.subDict("walls");
     const polyBoundaryMesh& patches = mesh.boundaryMesh();
 
@@ -153,84 +300,34 @@ void Foam::addDemWallPatches
         }
         const label mat = materials[material];
         const dem::demWallMotion motion = readDemWallMotion(d);
+        const scalar startTime = d.getOrDefault<scalar>("startTime", -GREAT);
 
         const word geometry = d.getOrDefault<word>("geometry", "patch");
         if (geometry == "cylinder")
         {
-            walls.addCylinder
+            const label i = walls.addCylinder
             (
                 toVec3(d.get<vector>("origin")), toVec3(unitVector(d, "axis")),
                 readPositiveScalar(d, "radius"), true, mat, motion
             );
+            scheduled.append({demScheduledMotion::kind::cylinder, i, motion, startTime});
         }
         else if (geometry == "plane")
         {
-            walls.addPlane
+            const label i = walls.addPlane
             (
                 toVec3(d.get<vector>("point")), toVec3(unitVector(d, "normal")),
                 mat, motion
             );
+            scheduled.append({demScheduledMotion::kind::plane, i, motion, startTime});
         }
         else if (geometry == "patch")
         {
-            // Gather the patch's faces from all processors (walls are small)
-            const polyPatch& pp = patches[patchi];
-            List<pointField> procPoints(Pstream::nProcs());
-            List<faceList> procFaces(Pstream::nProcs());
-            procPoints[Pstream::myProcNo()] = pp.localPoints();
-            procFaces[Pstream::myProcNo()] = pp.localFaces();
-            Pstream::gatherList(procPoints);
-            Pstream::gatherList(procFaces);
-            Pstream::scatterList(procPoints);
-            Pstream::scatterList(procFaces);
-
-            dem::demTriSurface surf;
+            dem::demTriSurface surf = patchSurface(mesh, patchi);
             surf.material = mat;
             surf.motion = motion;
-            label offset = 0;
-            forAll(procPoints, proci)
-            {
-                for (const point& p : procPoints[proci])
-                {
-                    surf.points.push_back(toVec3(p));
-                }
-                for (const face& f : procFaces[proci])
-                {
-                    // fan from the first vertex: exact for planar faces
-                    for (label k = 1; k + 1 < f.size(); ++k)
-                    {
-                        surf.triangles.push_back
-                        ({{
-                            int(offset + f[0]),
-                            int(offset + f[k]),
-                            int(offset + f[k + 1])
-                        }});
-                    }
-                }
-                offset += procPoints[proci].size();
-            }
-            // Points shared between processors are duplicated: harmless for
-            // contacts (each triangle is tested), except that an edge seen
-            // from two processors' copies could count twice; merge them.
-            if (Pstream::parRun())
-            {
-                pointField pts(surf.points.size());
-                forAll(pts, i)
-                {
-                    pts[i] = point(surf.points[i][0], surf.points[i][1], surf.points[i][2]);
-                }
-                labelList oldToNew;
-                pointField merged;
-                const scalar tol = 1e-9*mag(boundBox(pts).span());
-                Foam::mergePoints(pts, tol, false, oldToNew, merged);
-                surf.points.clear();
-                for (const point& p : merged) surf.points.push_back(toVec3(p));
-                for (auto& t : surf.triangles)
-                {
-                    for (int& v : t) v = int(oldToNew[v]);
-                }
-            }
-            walls.addSurface(surf);
+            const label i = walls.addSurface(surf);
+            scheduled.append({demScheduledMotion::kind::surface, i, motion, startTime});
         }
         else
         {
@@ -239,4 +336,5 @@ void Foam::addDemWallPatches
                 << "; allowed: patch cylinder plane" << exit(FatalIOError);
         }
     }
+    return List<demScheduledMotion>(scheduled);
 }

@@ -26,6 +26,7 @@ Description
             axis        (0 0 1);     //           (normalised)
             omega       5.843;       //           rad/s, or
             // revolutionsPerSecond 0.93;
+            startTime   0.5;         // optional: at rest before (settling)
             // U        (0 0 0);     // translating: surface velocity
         }
     }
@@ -56,12 +57,31 @@ HashTable<label> readDemWallMaterials
     dem::demSpeciesTable& table
 );
 
-//- Add the walls of the 'walls' sub-dictionary to 'walls'
-void addDemWallPatches
+//- A wall's motion and the time it starts (at rest before)
+struct demScheduledMotion
+{
+    enum class kind { plane, cylinder, surface };
+    kind type;
+    label index;
+    dem::demWallMotion motion;
+    scalar startTime;
+};
+
+//- Add the walls of the 'walls' sub-dictionary to 'walls'; returns the
+//  motions that start later than time 'now'
+List<demScheduledMotion> addDemWallPatches
 (
     const fvMesh& mesh,
     const dictionary& cloudDict,
     const HashTable<label>& materials,
+    dem::demWalls& walls
+);
+
+//- Switch on the scheduled motions whose start time has come
+void applyDemWallMotions
+(
+    const List<demScheduledMotion>& motions,
+    scalar time,
     dem::demWalls& walls
 );
 

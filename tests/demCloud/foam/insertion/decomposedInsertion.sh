@@ -31,7 +31,7 @@ run "$work/parallel" reconstructPar -withZero
 import sys, os, glob
 sys.path.insert(0, os.path.join(os.environ["DEM_PROJECT_DIR"], "tests", "tools"))
 import numpy as np
-from foamFieldIO import read_cloud_field, read_cloud_positions
+from foamFieldIO import read_cloud_field
 s, p, np_ = sys.argv[1], sys.argv[2], int(sys.argv[3])
 def cloud(case):
     d = f"{case}/0/lagrangian/demCloud"
@@ -39,7 +39,7 @@ def cloud(case):
     order = np.argsort(ids)
     sp = read_cloud_field(f"{d}/speciesId").astype(int)[order]
     dd = read_cloud_field(f"{d}/d")[order]
-    x = read_cloud_positions(f"{d}/positions")[order]
+    x = read_cloud_field(f"{d}/x")[order]      # exact positions (17 digits)
     return ids[order], sp, dd, x
 ids_s, sp_s, d_s, x_s = cloud(s)
 ids_p, sp_p, d_p, x_p = cloud(p)
@@ -53,7 +53,7 @@ elif not (np.array_equal(sp_s, sp_p) and np.array_equal(d_s, d_p)):
 else:
     dx = np.abs(x_s - x_p).max()
     print(f"max |x_serial - x_parallel| = {dx:.2e} m")
-    if dx > 1e-12:
+    if dx != 0:
         print("FAIL: positions differ"); ok = False
 # particles per processor add up, none duplicated
 counts = [len(read_cloud_field(f"{p}/processor{i}/0/lagrangian/demCloud/origId")) for i in range(np_)]

@@ -1,0 +1,174 @@
+#!/usr/bin/python3
+"""PNG plots of demMixingAnalysis's tables (postProcessing/demMixingAnalysis/*.dat).
+
+Usage: /usr/bin/python3 plotMixing.py [dataDir] [-o outDir] [-t time ...] [--title T]
+
+  dataDir   folder of the .dat files (default: postProcessing/demMixingAnalysis)
+  -o        where the PNGs go (default: dataDir)
+  -t        times of the distribution plots (default: first, middle and last)
+
+Writes lacey.png (Lacey index vs time), segregation.png (axial segregation index and
+axial centre-of-mass offsets vs time), axialDistribution.png and radialDistribution.png
+(species fractions at the selected times), and with bed.dat: bedSegregation.png (mean
+height per species, large-species share in the top layer) and bedSurface.png.
+Needs numpy and matplotlib (Debian's /usr/bin/python3 has both).
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+
+def read_table(path):
+    """Columns of a .dat file by the names of its last '#' header line."""
+    names = None
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                words = line[1:].split("(")[0].split()
+                if words and words[0] == "time":
+                    names = words
+            else:
+                break
+    data = np.loadtxt(path, comments="#", ndmin=2)
+    if names is None or data.size == 0:
+        raise SystemExit(f"plotMixing: {path} has no header or no data")
+    return {n: data[:, i] for i, n in enumerate(names[:data.shape[1]])}
+
+
+def species_of(table, prefix):
+    return [k[len(prefix):] for k in table if k.startswith(prefix)]
+
+
+def pick_times(all_times, wanted):
+    times = np.unique(all_times)
+    if wanted:
+        return [times[np.argmin(np.abs(times - float(t)))] for t in wanted]
+    idx = sorted({0, len(times) // 2, len(times) - 1})
+    return [times[i] for i in idx]
+
+
+def save(fig, out, name):
+    path = os.path.join(out, name)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    print("plotMixing: wrote", path)
+
+
+def plot_lacey(mix, out, title):
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for s in species_of(mix, "Lacey_"):
+        ax.plot(mix["time"], mix["Lacey_" + s], "o-", ms=3, label=s)
+    ax.axhline(1, color="grey", lw=0.8, ls="--")
+    ax.axhline(0, color="grey", lw=0.8, ls=":")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("Lacey mixing index M")
+    ax.set_title(title + "Lacey index (1: random mixture, 0: segregated)")
+    ax.legend()
+    save(fig, out, "lacey.png")
+
+
+def plot_segregation(mix, out, title):
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(6, 6), sharex=True)
+    for s in species_of(mix, "segIndex_"):
+        a1.plot(mix["time"], mix["segIndex_" + s], "o-", ms=3, label=s)
+        a2.plot(mix["time"], mix["dAxialCoM_" + s], "o-", ms=3, label=s)
+    a1.set_ylabel("axial segregation index")
+    a1.set_title(title + "axial segregation (0: uniform along the axis)")
+    a1.legend()
+    a2.axhline(0, color="grey", lw=0.8)
+    a2.set_ylabel("(s_k - s_all)/L")
+    a2.set_xlabel("time [s]")
+    a2.legend()
+    save(fig, out, "segregation.png")
+
+
+def plot_distribution(table, coord, out, name, times, xlabel, title):
+    sp = species_of(table, "n_")
+    fig, axes = plt.subplots(1, len(sp), figsize=(4.5 * len(sp), 3.8), squeeze=False)
+    for t in times:
+        sel = table["time"] == t
+        x = table[coord][sel]
+        for ax, s in zip(axes[0], sp):
+            n = table["n_" + s][sel]
+            frac = n / max(n.sum(), 1)
+            w = x[1] - x[0] if len(x) > 1 else 2 * x[0]
+            edges = np.append(x - 0.5 * w, x[-1] + 0.5 * w)
+            ax.stairs(frac, edges, label=f"t = {t:g} s")
+    for ax, s in zip(axes[0], sp):
+        ax.set_title(title + s)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("share of the species' particles")
+        ax.legend(fontsize=8)
+    save(fig, out, name)
+
+
+def plot_bed(bed, out, title):
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(6, 6), sharex=True)
+    for s in species_of(bed, "meanHeight_"):
+        a1.plot(bed["time"], 1e3 * bed["meanHeight_" + s], "o-", ms=3, label=s)
+    a1.set_ylabel("mean height [mm]")
+    a1.set_title(title + "vertical segregation")
+    a1.legend()
+    a2.plot(bed["time"], bed["largeTopShare"], "o-", ms=3, label="large species in top layer")
+    a2.plot(bed["time"], bed["largeShareAll"], "--", label="large species overall")
+    a2.set_ylabel("number share")
+    a2.set_xlabel("time [s]")
+    a2.legend()
+    save(fig, out, "bedSegregation.png")
+
+
+def plot_surface(surf, out, times, title):
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for t in times:
+        sel = surf["time"] == t
+        ax.plot(1e3 * surf["s"][sel], 1e3 * surf["height"][sel], "o-", ms=3,
+                label=f"t = {t:g} s")
+    ax.set_xlabel("axial position s [mm]")
+    ax.set_ylabel("bed surface height [mm]")
+    ax.set_title(title + "bed surface along the axis")
+    ax.legend(fontsize=8)
+    save(fig, out, "bedSurface.png")
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("dataDir", nargs="?", default="postProcessing/demMixingAnalysis")
+    ap.add_argument("-o", "--out", default=None)
+    ap.add_argument("-t", "--times", nargs="*", default=None)
+    ap.add_argument("--title", default="")
+    a = ap.parse_args(argv)
+    out = a.out or a.dataDir
+    os.makedirs(out, exist_ok=True)
+    title = (a.title + ": ") if a.title else ""
+
+    mix_path = os.path.join(a.dataDir, "mixing.dat")
+    if not os.path.isfile(mix_path):
+        raise SystemExit(f"plotMixing: no {mix_path}: run demMixingAnalysis first")
+    mix = read_table(mix_path)
+    plot_lacey(mix, out, title)
+    plot_segregation(mix, out, title)
+
+    axial = read_table(os.path.join(a.dataDir, "axialDistribution.dat"))
+    times = pick_times(axial["time"], a.times)
+    plot_distribution(axial, "s", out, "axialDistribution.png", times,
+                      "axial position s [m]", title + "axial distribution, ")
+    radial = read_table(os.path.join(a.dataDir, "radialDistribution.dat"))
+    plot_distribution(radial, "r", out, "radialDistribution.png", times,
+                      "radius r [m]", title + "radial distribution, ")
+
+    bed_path = os.path.join(a.dataDir, "bed.dat")
+    if os.path.isfile(bed_path):
+        plot_bed(read_table(bed_path), out, title)
+        surf = read_table(os.path.join(a.dataDir, "bedSurface.dat"))
+        plot_surface(surf, out, pick_times(surf["time"], a.times), title)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,83 @@
+// The DEM cloud on an OpenFOAM mesh: a particle comes to rest on the mesh's
+// wall patch with the contact carrying its weight; bad case input stops
+// before the run with the file, the keyword and the allowed values.
+#include "../demFoamTestSupport.H"
+#include "demCloud.H"
+#include "demCloudIO.H"
+#include "mathematicalConstants.H"
+
+using namespace Foam;
+
+namespace
+{
+
+//- Replace the line starting with 'key' in constant/demCloudProperties
+void setEntry(demTest::foamCase& c, const std::string& key, const std::string& value)
+{
+    const std::string cmd =
+        "sed -i 's|^" + key + " .*|" + key + " " + value + ";|' constant/demCloudProperties";
+    ASSERT_EQ(c.run(cmd), 0);
+}
+
+} // End anonymous namespace
+
+
+TEST(demCloud, particleRestsOnTheWallPatchWithItsWeightCarried)
+{
+    auto c = demTest::meshedDemBox();
+    // one N3 particle (species 0) 1 mm above the floor y = 0
+    const scalar d = 3.3e-3, rho = 1140, kn = 5.0e4;
+    demParticleColumns p;
+    p.append(vector(0.025, 0.5*d + 1e-3, 0.045), Zero, Zero, d, 0, 0, 0);
+    writeDemCloud(c->mesh(), "demCloud", p);
+
+    Time& runTime = c->runTime();
+    demCloud cloud(c->mesh());
+    ASSERT_EQ(cloud.nParticlesGlobal(), 1);
+    runTime.setDeltaT(1e-3);
+    for (int k = 0; k < 300; ++k)       // 0.3 s: the bounces die out
+    {
+        ++runTime;
+        cloud.evolve();
+    }
+    const auto& P = cloud.system().particles();
+    const scalar m = rho*constant::mathematical::pi/6*pow3(d);
+    // static overlap of the linear spring: delta = m g / kn (wall kn 5e4 and
+    // particle kn 5e4 in series-free mixing: the pair uses the harmonic mean)
+    const scalar delta = m*9.81/kn;
+    EXPECT_NEAR(P.x[0][1], 0.5*d - delta, 1e-3*delta);
+    EXPECT_LT(P.v[0].norm(), 1e-6);
+    // the wall force balances the weight: the total force vanishes
+    EXPECT_LT(P.f[0].norm(), 1e-6*m*9.81);
+}
+
+
+TEST(demCloud, badCaseInputNamesFileKeywordAndAllowedValues)
+{
+    struct badCase { std::string key, value, expect; };
+    for (const badCase& b :
+    {
+        badCase{"contactModel", "springy", "allowed: linearSpringDashpot hertzMindlin"},
+        badCase{"timeStep", "-1", "Keyword 'timeStep'"},
+        badCase{"timeStep", "1e-3", "Largest allowed timeStep"},
+    })
+    {
+        auto c = demTest::meshedDemBox();
+        ASSERT_EQ(c->run("demInsertParticles"), 0);
+        setEntry(*c, "autoSubStep", "no");
+        setEntry(*c, b.key, b.value);
+        const std::string msg = demTest::fatalMessage([&] { demCloud cloud(c->mesh()); });
+        EXPECT_NE(msg.find(b.expect), std::string::npos) << b.key << ": " << msg;
+        EXPECT_NE(msg.find("demCloudProperties"), std::string::npos) << msg;
+    }
+}
+
+
+TEST(demCloud, wallPatchTheMeshLacksIsRefused)
+{
+    auto c = demTest::meshedDemBox();
+    ASSERT_EQ(c->run("demInsertParticles"), 0);
+    ASSERT_EQ(c->run("sed -i 's|^    walls$|    drumWall|' constant/demCloudProperties"), 0);
+    const std::string msg = demTest::fatalMessage([&] { demCloud cloud(c->mesh()); });
+    EXPECT_NE(msg.find("Wall 'drumWall' is not a patch of the mesh"), std::string::npos) << msg;
+}

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Parallel case test: a shaken box of 300 particles (walls, gravity, contacts, many
+# particles crossing processor patches and the corner where four processors meet)
+# run for 2,500 DEM steps serially and on N processors with every DEM step's particle
+# count, mass and id set checked; after reconstructPar the trajectories must agree with
+# the serial run (the test asserts the agreement that docs/parallel.md states).
+#   decomposedDEM.sh N
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+DEM_TEST_TOP=$(cd "$here/../../../.." && pwd)
+. "$here/../demCaseSetup.sh"
+np=${1:-4}
+work=$(mktemp -d "${TMPDIR:-/tmp}/demTest-parallelDEM-XXXXXX")
+trap '[ -n "${DEM_KEEP_TEST_CASES:-}" ] || rm -rf "$work"' EXIT
+
+demBoxCase "$work/serial" ${END:-0.05} ${END:-0.05}
+runIn "$work/serial" blockMesh
+runIn "$work/serial" demInsertParticles
+runIn "$work/serial" demParticleFoam
+
+demBoxCase "$work/parallel" ${END:-0.05} ${END:-0.05}
+sed -i "s/^numberOfSubdomains .*/numberOfSubdomains $np;/" "$work/parallel/system/decomposeParDict"
+[ "$np" = 2 ] && sed -i "s/n           (2 2 1);/n           (2 1 1);/" "$work/parallel/system/decomposeParDict"
+sed -i 's/^timeStep /checkParticlesEveryStep yes;\ntimeStep /' "$work/parallel/constant/demCloudProperties"
+runIn "$work/parallel" blockMesh
+runIn "$work/parallel" demInsertParticles
+runIn "$work/parallel" decomposePar
+runParallel "$work/parallel" "$np" demParticleFoam
+runIn "$work/parallel" reconstructPar -latestTime
+
+"$DEM_PYTHON" - "$work/serial" "$work/parallel" <<'PY'
+import sys, os
+sys.path.insert(0, os.path.join(os.environ["DEM_PROJECT_DIR"], "tests", "tools"))
+import numpy as np
+from foamFieldIO import read_cloud_field, read_cloud_positions
+read_x = lambda d: read_cloud_field(f"{d}/x")
+def cloud(case, t=os.environ.get("END", "0.05")):
+    d = f"{case}/{t}/lagrangian/demCloud"
+    ids = read_cloud_field(f"{d}/origId").astype(int)
+    o = np.argsort(ids)
+    return ids[o], read_x(d)[o], read_cloud_field(f"{d}/U")[o]
+ids_s, x_s, u_s = cloud(sys.argv[1])
+ids_p, x_p, u_p = cloud(sys.argv[2])
+ok = len(ids_s) == 300 and np.array_equal(ids_s, ids_p)
+if not ok:
+    print("FAIL: particle sets differ:", len(ids_s), len(ids_p))
+else:
+    x0 = cloud(sys.argv[1], "0")[1]
+    moved = np.linalg.norm(x_s - x0, axis=1)
+    dx = np.abs(x_s - x_p).max()
+    du = np.abs(u_s - u_p).max()
+    print(f"particles moved up to {moved.max()*1e3:.1f} mm (mean {moved.mean()*1e3:.1f} mm)")
+    print(f"max |x_serial - x_parallel| = {dx:.3e} m, max |U_serial - U_parallel| = {du:.3e} m/s")
+    # positions are written with 17 significant digits: bitwise-equal runs agree exactly
+    ok = dx == 0.0 and du == 0.0
+print("PASS" if ok else "FAIL")
+sys.exit(0 if ok else 1)
+PY
+
+# Bad input: a halo narrower than the largest particle plus the skin is refused at start
+sed -i 's/^timeStep /haloWidth 0.001;\ntimeStep /' "$work/parallel/constant/demCloudProperties"
+if ( cd "$work/parallel" && mpirun -np "$np" --oversubscribe demParticleFoam -parallel > log.badHalo 2>&1 ); then
+    echo "FAIL: haloWidth 0.001 was accepted"; exit 1
+fi
+grep -q "Keyword 'haloWidth' = 0.001 is out of range: allowed range \[" "$work/parallel/log.badHalo" \
+    || { echo "FAIL: no clear haloWidth error:"; grep -A3 FATAL "$work/parallel/log.badHalo" | head; exit 1; }
+echo "haloWidth 0.001 refused as expected"
