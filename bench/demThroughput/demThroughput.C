@@ -1,0 +1,312 @@
+/*---------------------------------------------------------------------------*\
+    demFoam: CFD-DEM for OpenFOAM v1912
+    License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Application
+    demThroughput
+
+Description
+    Benchmark driver of the DEM kernel: a dense rotating drum (no fluid).
+    The drum (radius R, length 2R, axis y, period 2 s) is sized so that the
+    N beads (d = 3 mm, glass-like, Hertz-Mindlin with tangential history,
+    e = 0.5, mu = 0.5, E = 5e7 Pa) fill ~35 % of it; beads start on an FCC
+    lattice (neighbours 1.0005 d apart) in its lower part, a dense bed that
+    gravity compresses during the warm-up steps.
+
+    Prints one line "RESULT key=value ..." with particle-steps/s, contacts
+    per particle and memory. With -liggghts DIR it also writes the same
+    scene for LIGGGHTS 3.8 (data file, STL drum, input script) to DIR.
+
+Usage
+    demThroughput -n N [-steps S] [-warmup W] [-wall cylinder|mesh]
+        [-model hertzMindlin|linearSpringDashpot] [-liggghts DIR] [-facets F]
+        [-reorder n]   (Morton reordering of the storage every n list builds,
+                        default 0: never)
+\*---------------------------------------------------------------------------*/
+#include "demSystem.H"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+#include <sys/resource.h>
+#include <xmmintrin.h>
+
+using namespace Foam::dem;
+
+namespace
+{
+const double d = 0.003;
+const double rho = 2500;
+const double E = 5e7;
+const double nu = 0.3;
+const double e = 0.5;
+const double mu = 0.5;
+const double period = 2.0;
+const double dt = 1e-5;
+
+double cpuSeconds()
+{
+    rusage u;
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec)
+        + 1e-6*double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+long maxRssKb()
+{
+    rusage u;
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_maxrss;
+}
+
+//- Drum surface: side (nf facets around, rings along y) and two end caps
+demTriSurface drumMesh(double R, double L, int nf)
+{
+    demTriSurface s;
+    const int nRing = std::max(1, int(std::round(L/(2*pi*R/nf))));
+    for (int j = 0; j <= nRing; ++j)
+        for (int i = 0; i < nf; ++i)
+        {
+            const double a = 2*pi*i/nf;
+            s.points.push_back(vec3(R*std::cos(a), L*j/nRing, R*std::sin(a)));
+        }
+    for (int j = 0; j < nRing; ++j)
+        for (int i = 0; i < nf; ++i)
+        {
+            const int p0 = j*nf + i, p1 = j*nf + (i + 1) % nf;
+            const int p2 = p0 + nf, p3 = p1 + nf;
+            s.triangles.push_back({{p0, p1, p3}});
+            s.triangles.push_back({{p0, p3, p2}});
+        }
+    for (int c = 0; c < 2; ++c)
+    {
+        const int centre = int(s.points.size());
+        s.points.push_back(vec3(0, c*L, 0));
+        for (int i = 0; i < nf; ++i)
+        {
+            const int p0 = c*nRing*nf + i, p1 = c*nRing*nf + (i + 1) % nf;
+            s.triangles.push_back({{centre, p0, p1}});
+        }
+    }
+    return s;
+}
+
+void writeStl(const demTriSurface& s, const std::string& file)
+{
+    std::ofstream os(file);
+    os.precision(10);
+    os << "solid drum\n";
+    for (const auto& t : s.triangles)
+    {
+        const vec3& a = s.points[t[0]];
+        const vec3& b = s.points[t[1]];
+        const vec3& c = s.points[t[2]];
+        const vec3 n = (b - a).cross(c - a).normalized();
+        os << " facet normal " << n[0] << ' ' << n[1] << ' ' << n[2] << "\n  outer loop\n";
+        for (const vec3* p : {&a, &b, &c})
+        {
+            os << "   vertex " << (*p)[0] << ' ' << (*p)[1] << ' ' << (*p)[2] << '\n';
+        }
+        os << "  endloop\n endfacet\n";
+    }
+    os << "endsolid drum\n";
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+    long N = 300, steps = 2000, warmup = 2000;
+    int facets = 0;
+    int reorder = 0;
+    std::string wall = "cylinder", model = "hertzMindlin", ligDir;
+    for (int i = 1; i + 1 < argc; i += 2)
+    {
+        const std::string k = argv[i], v = argv[i + 1];
+        if (k == "-n") N = std::atol(v.c_str());
+        else if (k == "-steps") steps = std::atol(v.c_str());
+        else if (k == "-warmup") warmup = std::atol(v.c_str());
+        else if (k == "-wall") wall = v;
+        else if (k == "-model") model = v;
+        else if (k == "-liggghts") ligDir = v;
+        else if (k == "-facets") facets = std::atoi(v.c_str());
+        else if (k == "-reorder") reorder = std::atoi(v.c_str());
+        else
+        {
+            std::fprintf(stderr, "unknown option %s\n", k.c_str());
+            return 1;
+        }
+    }
+    if (std::getenv("DEM_FTZ")) _mm_setcsr(_mm_getcsr() | 0x8040);
+    const long rss0 = maxRssKb();
+
+    // drum size: bed = N v_p/0.6 = 40 % of pi R^2 (2R)
+    const double vp = pi*d*d*d/6;
+    const double R = std::cbrt(N*vp/0.6/0.4/(2*pi));
+    const double L = 2*R;
+    if (facets <= 0) facets = std::max(24, int(2*pi*R/(1.5*d)));
+
+    demSpeciesTable t;
+    speciesParams s;
+    s.name = "beads";
+    s.diameter = d;
+    s.density = rho;
+    s.youngsModulus = E;
+    s.poissonRatio = nu;
+    s.restitution = e;
+    s.friction = mu;
+    t.addSpecies(s);
+    wallMaterial w;
+    w.name = "drum";
+    w.youngsModulus = E;
+    w.poissonRatio = nu;
+    w.restitution = e;
+    w.friction = mu;
+    t.addWallMaterial(w);
+
+    demSettings set;
+    set.contactModel = model;
+    set.gravity = vec3(0, 0, -9.81);
+    set.skinFactor = 0.1;
+    set.reorderInterval = reorder;
+    set.deterministicSum = std::getenv("DEM_SCATTER") == nullptr;
+    demSystem sys(t, set);
+    demWallMotion rot;
+    rot.Omega = vec3(0, 2*pi/period, 0);
+    const demTriSurface mesh = drumMesh(R, L, facets);
+    if (wall == "mesh")
+    {
+        demTriSurface m = mesh;
+        m.motion = rot;
+        sys.walls().addSurface(m);
+    }
+    else
+    {
+        sys.walls().addCylinder(vec3::Zero(), vec3::UnitY(), R, true, 0, rot);
+        sys.walls().addPlane(vec3::Zero(), vec3::UnitY(), 0, rot);
+        sys.walls().addPlane(vec3(0, L, 0), -vec3::UnitY(), 0, rot);
+    }
+
+    // FCC lattice sites (nearest neighbours 1.0005 d apart: a dense bed that
+    // is compressed by gravity at once) inside the drum, lowest first
+    const double a = std::sqrt(2.0)*1.0005*d;
+    const vec3 basis[4] = {vec3(0, 0, 0), vec3(0.5, 0.5, 0), vec3(0.5, 0, 0.5), vec3(0, 0.5, 0.5)};
+    std::vector<vec3> sites;
+    // inscribed radius of the faceted drum minus a margin
+    const double Rin = R*std::cos(pi/facets) - 0.5*d - 0.05*d;
+    for (double z = -Rin; z <= Rin; z += a)
+        for (double x = -Rin; x <= Rin; x += a)
+            for (double y = 0.55*d; y <= L - 0.55*d; y += a)
+                for (const vec3& b : basis)
+                {
+                    const vec3 p = vec3(x, y, z) + a*b;
+                    if (p[0]*p[0] + p[2]*p[2] > Rin*Rin || p[1] > L - 0.55*d) continue;
+                    sites.push_back(p);
+                }
+    std::stable_sort(sites.begin(), sites.end(),
+        [](const vec3& p, const vec3& q) { return p[2] < q[2]; });
+    if (long(sites.size()) < N)
+    {
+        std::fprintf(stderr, "only %zu sites for %ld particles\n", sites.size(), N);
+        return 1;
+    }
+    std::uint64_t seed = 1234567;
+    auto rnd = [&]()
+    {
+        seed = seed*6364136223846793005ull + 1442695040888963407ull;
+        return double(seed >> 11)/double(1ull << 53) - 0.5;
+    };
+    std::vector<std::array<double, 6>> init;
+    for (long i = 0; i < N; ++i)
+    {
+        const vec3 v(0.01*rnd(), 0.01*rnd(), 0.01*rnd());
+        sites[i] += 2e-4*d*vec3(rnd(), rnd(), rnd());   // break the lattice symmetry
+        sys.addParticle(particleId(i + 1), 0, d, sites[i], v);
+        init.push_back({{sites[i][0], sites[i][1], sites[i][2], v[0], v[1], v[2]}});
+    }
+
+    if (!ligDir.empty())
+    {
+        writeStl(mesh, ligDir + "/drum.stl");
+        std::ofstream da(ligDir + "/particles.data");
+        da.precision(12);
+        da << "LIGGGHTS data file (demThroughput)\n\n" << N << " atoms\n1 atom types\n\n"
+           << -R - 0.01 << ' ' << R + 0.01 << " xlo xhi\n"
+           << -0.01 << ' ' << L + 0.01 << " ylo yhi\n"
+           << -R - 0.01 << ' ' << R + 0.01 << " zlo zhi\n\nAtoms\n\n";
+        for (long i = 0; i < N; ++i)
+        {
+            da << i + 1 << " 1 " << d << ' ' << rho << ' ' << init[i][0] << ' '
+               << init[i][1] << ' ' << init[i][2] << '\n';
+        }
+        da << "\nVelocities\n\n";
+        for (long i = 0; i < N; ++i)
+        {
+            da << i + 1 << ' ' << init[i][3] << ' ' << init[i][4] << ' ' << init[i][5]
+               << " 0 0 0\n";
+        }
+        std::ofstream in(ligDir + "/in.drum");
+        in  << "# LIGGGHTS 3.8 rotating drum, same scene as demThroughput -n " << N << "\n"
+            << "atom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
+            << "communicate single vel yes\nunits si\n"
+            << "read_data particles.data\n"
+            << "neighbor " << 0.1*d << " bin\nneigh_modify delay 0\n"
+            << "fix m1 all property/global youngsModulus peratomtype " << E << "\n"
+            << "fix m2 all property/global poissonsRatio peratomtype " << nu << "\n"
+            << "fix m3 all property/global coefficientRestitution peratomtypepair 1 " << e << "\n"
+            << "fix m4 all property/global coefficientFriction peratomtypepair 1 " << mu << "\n"
+            << "pair_style gran model hertz tangential history\npair_coeff * *\n"
+            << "timestep " << dt << "\n"
+            << "fix gravi all gravity 9.81 vector 0.0 0.0 -1.0\n"
+            << "fix cad all mesh/surface file drum.stl type 1\n"
+            << "fix walls all wall/gran model hertz tangential history mesh n_meshes 1 meshes cad\n"
+            << "fix rot all move/mesh mesh cad rotate origin 0. 0. 0. axis 0. 1. 0. period "
+            << period << "\n"
+            << "fix integr all nve/sphere\n"
+            << "compute cc all contact/atom\ncompute csum all reduce sum c_cc\n"
+            << "thermo_style custom step atoms c_csum\nthermo 100\nthermo_modify lost ignore norm no\n"
+            << "run " << warmup << "\n"
+            << "run " << steps << "\n";
+    }
+
+    const auto& rep = sys.initialise(dt);
+    std::fprintf(stderr, "%s\n", rep.summary().c_str());
+    for (long k = 0; k < warmup; ++k) sys.step();
+    double cSum = 0, wSum = 0;
+    long cN = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpuSeconds();
+    for (long k = 0; k < steps; ++k)
+    {
+        sys.step();
+        if (k % 100 == 0)
+        {
+            cSum += double(sys.nContacts());
+            wSum += double(sys.nWallContacts());
+            ++cN;
+        }
+    }
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = cpuSeconds() - c0;
+    const long rss1 = maxRssKb();
+    std::size_t lost = 0;
+    for (std::size_t i = 0; i < sys.particles().size(); ++i)
+    {
+        const vec3& x = sys.particles().x[i];
+        if (x[0]*x[0] + x[2]*x[2] > R*R*1.01 || x[1] < -0.01 || x[1] > L + 0.01) ++lost;
+    }
+    std::printf("RESULT code=demFoam wall=%s model=%s N=%ld steps=%ld seconds=%.4f "
+        "cpuSeconds=%.4f psps=%.4e cpuPsps=%.4e ppContactsPerParticle=%.3f wallContactsPerParticle=%.3f "
+        "kernelBytesPerParticle=%.1f peakRssBytesPerParticle=%.1f rebuilds=%zu lost=%zu R=%.4f slotsPerParticle=%.2f\n",
+        wall.c_str(), model.c_str(), N, steps, secs, cpu, double(N)*double(steps)/secs,
+        double(N)*double(steps)/cpu,
+        2*cSum/cN/double(N), wSum/cN/double(N),
+        double(sys.memoryBytes())/double(N), 1024.0*double(rss1 - rss0)/double(N),
+        sys.nRebuilds(), lost, R, double(sys.nPairSlots())/double(N));
+    return 0;
+}

@@ -1,0 +1,157 @@
+/*---------------------------------------------------------------------------*\
+    demFoam: CFD-DEM for OpenFOAM v1912
+    License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    Contact laws as plain structs with an inline static evaluate(); the system
+    dispatches once per contact list on the selected model (dispatchContactModel)
+    so that the per-pair maths is inlined (no virtual call per pair).
+
+    Conventions: n is the unit normal pointing from partner b to particle a,
+    delta > 0 the overlap, vrel the velocity of a's contact point relative to
+    b's at mid-step (it advances the spring), vdamp the same at the end of
+    the step (predicted, used by the dashpots: keeps restitution second
+    order in dt), hist the tangential spring displacement of a relative to b (in the
+    tangent plane). The returned force acts on a; b gets its opposite.
+
+    linearSpringDashpot (paper Eq. 6-8):
+        Fn = kn delta - eta_n vn,  eta_n = 2 beta sqrt(m* kn)
+        Ft = -kt dt - eta_t vt,    eta_t = 2 beta sqrt(m* kt)
+        |Ft| > mu |Fn|  ->  Ft = mu |Fn| Ft/|Ft|, dt = -(Ft + eta_t vt)/kt
+    hertzMindlin (Hertz normal, Mindlin no-slip tangential, Tsuji damping):
+        Sn = 2 E* sqrt(R* delta), Fn = 2/3 Sn delta - 2 sqrt(5/6) beta sqrt(Sn m*) vn
+        St = 8 G* sqrt(R* delta), Ft = -St dt - 2 sqrt(5/6) beta sqrt(St m*) vt
+\*---------------------------------------------------------------------------*/
+#ifndef demContactModels_H
+#define demContactModels_H
+
+#include "demTypes.H"
+#include "demSpecies.H"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace Foam
+{
+namespace dem
+{
+
+enum class contactModelType
+{
+    linearSpringDashpot,
+    hertzMindlin
+};
+
+//- Name -> model (throws parameterError naming the allowed names)
+contactModelType contactModelFromName(const std::string& name);
+std::string contactModelName(contactModelType t);
+std::vector<std::string> contactModelNames();
+
+//- Tangential part shared by both laws (spring with history + Coulomb slider)
+[[gnu::always_inline]] inline vec3 tangentialForce
+(
+    double kt, double etaT, double mu, double FnMag,
+    const vec3& n, const vec3& vt, const vec3& vtd, double dt, vec3& hist
+)
+{
+    // rotate the stored displacement into the current tangent plane,
+    // keeping its length
+    // (a spring below 1e-140 m is dropped: avoids denormal arithmetic)
+    const double h2 = hist.squaredNorm();
+    if (h2 < 1e-280)
+    {
+        hist.setZero();
+    }
+    else
+    {
+        vec3 hp = hist - n*n.dot(hist);
+        const double hp2 = hp.squaredNorm();
+        hist = hp2 > 0 ? vec3(hp*std::sqrt(h2/hp2)) : vec3::Zero();
+    }
+    hist += vt*dt;
+    vec3 Ft = -kt*hist - etaT*vtd;
+    const double FtMax = mu*FnMag;
+    const double Ft2 = Ft.squaredNorm();
+    if (Ft2 > FtMax*FtMax)
+    {
+        // sliding: friction force, spring truncated consistently with Eq. 7
+        if (Ft2 > 0)
+        {
+            Ft *= FtMax/std::sqrt(Ft2);
+        }
+        hist = kt > 0 ? vec3(-(Ft + etaT*vtd)/kt) : vec3::Zero();
+    }
+    return Ft;
+}
+
+struct linearSpringDashpot
+{
+    static constexpr const char* typeName = "linearSpringDashpot";
+
+    static inline vec3 evaluate
+    (
+        const pairParams& p, double delta, const vec3& n, const vec3& vrel,
+        const vec3& vdamp, double mEff, double /*rEff*/, double dt, vec3& hist,
+        vec3& Ft
+    )
+    {
+        const double sm = std::sqrt(mEff);
+        const double vnd = vdamp.dot(n);
+        const double Fn = p.kn*delta - p.etaNFactor*sm*vnd;
+        const vec3 vt = vrel - vrel.dot(n)*n;
+        const vec3 vtd = vdamp - vnd*n;
+        Ft = tangentialForce(p.kt, p.etaTFactor*sm, p.mu, std::abs(Fn), n, vt, vtd, dt, hist);
+        return Fn*n + Ft;
+    }
+};
+
+struct hertzMindlin
+{
+    static constexpr const char* typeName = "hertzMindlin";
+
+    static inline vec3 evaluate
+    (
+        const pairParams& p, double delta, const vec3& n, const vec3& vrel,
+        const vec3& vdamp, double mEff, double rEff, double dt, vec3& hist,
+        vec3& Ft
+    )
+    {
+        const double a = std::sqrt(rEff*delta);
+        const double Sn = 2*p.Estar*a;
+        const double St = 8*p.Gstar*a;
+        // sqrt(S m*) for both springs from one root: sqrt(a m*)
+        const double sam = std::sqrt(a*mEff);
+        const double gn = p.hertzDampN*sam;
+        const double gt = p.hertzDampT*sam;
+        const double vnd = vdamp.dot(n);
+        const double Fn = (2.0/3.0)*Sn*delta - gn*vnd;
+        const vec3 vt = vrel - vrel.dot(n)*n;
+        const vec3 vtd = vdamp - vnd*n;
+        Ft = tangentialForce(St, gt, p.mu, std::abs(Fn), n, vt, vtd, dt, hist);
+        return Fn*n + Ft;
+    }
+};
+
+//- Call f(model{}) with the struct of the selected model (once per list)
+template<class F>
+inline void dispatchContactModel(contactModelType t, F&& f)
+{
+    switch (t)
+    {
+        case contactModelType::linearSpringDashpot: f(linearSpringDashpot{}); break;
+        case contactModelType::hertzMindlin: f(hertzMindlin{}); break;
+    }
+}
+
+//- Analytic linear spring-dashpot contact duration and restitution
+double linearContactDuration(double kn, double etaN, double mEff);
+
+//- Hertz elastic contact duration at impact speed v (Johnson 1985):
+//  t_c = 2.94328 delta_max/v = 2.86827 (m*^2/(R* E*^2 v))^(1/5)
+double hertzContactDuration(double Estar, double rEff, double mEff, double v);
+
+} // namespace dem
+} // namespace Foam
+
+#endif

@@ -1,0 +1,279 @@
+/*---------------------------------------------------------------------------*\
+    demFoam: CFD-DEM for OpenFOAM v1912
+    License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+#include "demSpecies.H"
+#include "demErrors.H"
+#include "demTypes.H"
+
+#include <cmath>
+
+namespace
+{
+using Foam::dem::parameterError;
+
+void requirePositive(const char* key, double v, const std::string& ctx)
+{
+    if (!std::isfinite(v) || !(v > 0))
+    {
+        throw parameterError(key, v, "> 0", ctx);
+    }
+}
+
+void checkNu(double v, const std::string& ctx)
+{
+    if (std::isnan(v) || !(v > -1.0 && v < 0.5))
+    {
+        throw parameterError("poissonRatio", v, "(-1, 0.5)", ctx);
+    }
+}
+
+void checkE(double v, const std::string& ctx)
+{
+    if (std::isnan(v) || !(v > 0 && v <= 1))
+    {
+        throw parameterError("restitution", v, "(0, 1]", ctx);
+    }
+}
+
+void checkMu(double v, const std::string& ctx)
+{
+    if (!std::isfinite(v) || !(v >= 0))
+    {
+        throw parameterError("friction", v, ">= 0", ctx);
+    }
+}
+} // namespace
+
+void Foam::dem::speciesParams::validate() const
+{
+    const std::string ctx = "species " + name;
+    requirePositive("diameter", diameter, ctx);
+    if (diameterMin != 0 || diameterMax != 0)
+    {
+        if (!std::isfinite(diameterMin) || !(diameterMin > 0 && diameterMin <= diameter))
+        {
+            throw parameterError("diameterMin", diameterMin, "(0, diameter]", ctx);
+        }
+        if (!std::isfinite(diameterMax) || !(diameterMax >= diameter))
+        {
+            throw parameterError("diameterMax", diameterMax, "[diameter, inf)", ctx);
+        }
+    }
+    requirePositive("density", density, ctx);
+    requirePositive("youngsModulus", youngsModulus, ctx);
+    checkNu(poissonRatio, ctx);
+    checkE(restitution, ctx);
+    checkMu(friction, ctx);
+    if (kn)
+    {
+        requirePositive("kn", *kn, ctx);
+    }
+}
+
+void Foam::dem::wallMaterial::validate() const
+{
+    const std::string ctx = "wall material " + name;
+    requirePositive("youngsModulus", youngsModulus, ctx);
+    checkNu(poissonRatio, ctx);
+    checkE(restitution, ctx);
+    checkMu(friction, ctx);
+    if (kn)
+    {
+        requirePositive("kn", *kn, ctx);
+    }
+}
+
+void Foam::dem::pairOverride::validate(const std::string& ctx) const
+{
+    if (restitution) checkE(*restitution, ctx);
+    if (friction) checkMu(*friction, ctx);
+    if (kn) requirePositive("kn", *kn, ctx);
+    if (ktOverKn) requirePositive("ktOverKn", *ktOverKn, ctx);
+}
+
+double Foam::dem::demSpeciesTable::betaFromRestitution(double e)
+{
+    if (e >= 1) return 0;
+    const double l = std::log(e);
+    return -l/std::sqrt(l*l + pi*pi);
+}
+
+int Foam::dem::demSpeciesTable::addSpecies(const speciesParams& s)
+{
+    s.validate();
+    for (const auto& o : species_)
+    {
+        if (o.name == s.name)
+        {
+            throw parameterError("name", s.name, "a name not used by another species", "species");
+        }
+    }
+    species_.push_back(s);
+    built_ = false;
+    return static_cast<int>(species_.size()) - 1;
+}
+
+int Foam::dem::demSpeciesTable::addWallMaterial(const wallMaterial& w)
+{
+    w.validate();
+    walls_.push_back(w);
+    built_ = false;
+    return static_cast<int>(walls_.size()) - 1;
+}
+
+void Foam::dem::demSpeciesTable::setOverride(int i, int j, const pairOverride& o)
+{
+    if (i < 0 || j < 0 || i >= nSpecies() || j >= nSpecies())
+    {
+        throw parameterError("pair", std::to_string(i) + "," + std::to_string(j),
+            "species indices in [0, " + std::to_string(nSpecies()) + ")", "pair override");
+    }
+    o.validate("pair override " + species_[i].name + "-" + species_[j].name);
+    overrides_[{std::min(i, j), std::max(i, j)}] = o;
+    built_ = false;
+}
+
+void Foam::dem::demSpeciesTable::setWallOverride(int w, int i, const pairOverride& o)
+{
+    if (w < 0 || i < 0 || w >= nWallMaterials() || i >= nSpecies())
+    {
+        throw parameterError("pair", std::to_string(w) + "," + std::to_string(i),
+            "valid wall material and species indices", "wall pair override");
+    }
+    o.validate("wall pair override " + walls_[w].name + "-" + species_[i].name);
+    wallOverrides_[{w, i}] = o;
+    built_ = false;
+}
+
+void Foam::dem::demSpeciesTable::setCharacteristicVelocity(double v)
+{
+    requirePositive("characteristicVelocity", v, "contact model");
+    vChar_ = v;
+    built_ = false;
+}
+
+int Foam::dem::demSpeciesTable::speciesIndex(const std::string& name) const
+{
+    for (std::size_t i = 0; i < species_.size(); ++i)
+    {
+        if (species_[i].name == name) return static_cast<int>(i);
+    }
+    throw parameterError("species", name, "one of the declared species", "particle");
+}
+
+Foam::dem::pairParams Foam::dem::demSpeciesTable::mix
+(
+    const std::string& name,
+    double Ei, double nui, double ei, double mui, std::optional<double> kni,
+    double Ej, double nuj, double ej, double muj, std::optional<double> knj,
+    double mNom, double rNom, double mMin, double rMin,
+    const pairOverride* ovr, bool wall
+) const
+{
+    pairParams p;
+    p.name = name;
+    p.Estar = 1.0/((1 - nui*nui)/Ei + (1 - nuj*nuj)/Ej);
+    const double Gi = Ei/(2*(1 + nui));
+    const double Gj = Ej/(2*(1 + nuj));
+    p.Gstar = 1.0/((2 - nui)/Gi + (2 - nuj)/Gj);
+    // particle-wall pairs take the wall material's own e and mu
+    p.e = wall ? ej : 0.5*(ei + ej);
+    p.mu = wall ? muj : 0.5*(mui + muj);
+
+    // kn: given (harmonic mean of the two; a wall's own kn wins), else the
+    // linear stiffness with the same maximum overlap as Hertz at vChar:
+    //   delta_max = (15 m* v^2/(16 E* sqrt(R*)))^(2/5),  kn = m* v^2/delta_max^2
+    if (wall && knj)
+    {
+        p.kn = *knj;
+    }
+    else if (kni && knj)
+    {
+        p.kn = 2*(*kni)*(*knj)/((*kni) + (*knj));
+    }
+    else if (wall && kni)
+    {
+        p.kn = *kni;
+    }
+    else
+    {
+        const double v2 = vChar_*vChar_;
+        const double dmax = std::pow(15*mNom*v2/(16*p.Estar*std::sqrt(rNom)), 0.4);
+        p.kn = mNom*v2/(dmax*dmax);
+    }
+    p.ktOverKn = 4*p.Gstar/p.Estar;   // = 2(1-nu)/(2-nu) for like materials
+
+    if (ovr)
+    {
+        if (ovr->restitution) p.e = *ovr->restitution;
+        if (ovr->friction) p.mu = *ovr->friction;
+        if (ovr->kn) p.kn = *ovr->kn;
+        if (ovr->ktOverKn) p.ktOverKn = *ovr->ktOverKn;
+    }
+    p.kt = p.ktOverKn*p.kn;
+    p.beta = betaFromRestitution(p.e);
+    p.etaNFactor = 2*p.beta*std::sqrt(p.kn);
+    p.etaTFactor = 2*p.beta*std::sqrt(p.kt);
+    p.hertzDamp = 2*std::sqrt(5.0/6.0)*p.beta;
+    p.hertzDampN = p.hertzDamp*std::sqrt(2*p.Estar);
+    p.hertzDampT = p.hertzDamp*std::sqrt(8*p.Gstar);
+    p.mRefMin = mMin;
+    p.rRefMin = rMin;
+    return p;
+}
+
+void Foam::dem::demSpeciesTable::build()
+{
+    const std::size_t nS = species_.size();
+    pairs_.assign(nS*nS, pairParams());
+    wallPairs_.assign(walls_.size()*nS, pairParams());
+
+    auto massOf = [](const speciesParams& s, double d)
+    {
+        return s.density*pi*d*d*d/6.0;
+    };
+
+    for (std::size_t i = 0; i < nS; ++i)
+    {
+        const auto& a = species_[i];
+        for (std::size_t j = 0; j < nS; ++j)
+        {
+            const auto& b = species_[j];
+            const auto key = std::make_pair(int(std::min(i, j)), int(std::max(i, j)));
+            const auto it = overrides_.find(key);
+            const double ma = massOf(a, a.diameter), mb = massOf(b, b.diameter);
+            const double ra = 0.5*a.diameter, rb = 0.5*b.diameter;
+            const double maMin = massOf(a, a.dMin()), mbMin = massOf(b, b.dMin());
+            const double raMin = 0.5*a.dMin(), rbMin = 0.5*b.dMin();
+            // mix symmetrically: always (lower index, higher index)
+            const bool sw = i > j;
+            const auto& s1 = sw ? b : a;
+            const auto& s2 = sw ? a : b;
+            pairs_[i*nS + j] = mix
+            (
+                a.name + "-" + b.name,
+                s1.youngsModulus, s1.poissonRatio, s1.restitution, s1.friction, s1.kn,
+                s2.youngsModulus, s2.poissonRatio, s2.restitution, s2.friction, s2.kn,
+                ma*mb/(ma + mb), ra*rb/(ra + rb),
+                maMin*mbMin/(maMin + mbMin), raMin*rbMin/(raMin + rbMin),
+                it == overrides_.end() ? nullptr : &it->second, false
+            );
+        }
+        for (std::size_t w = 0; w < walls_.size(); ++w)
+        {
+            const auto& wm = walls_[w];
+            const auto it = wallOverrides_.find({int(w), int(i)});
+            wallPairs_[w*nS + i] = mix
+            (
+                wm.name + "-" + a.name,
+                a.youngsModulus, a.poissonRatio, a.restitution, a.friction, a.kn,
+                wm.youngsModulus, wm.poissonRatio, wm.restitution, wm.friction, wm.kn,
+                massOf(a, a.diameter), 0.5*a.diameter,
+                massOf(a, a.dMin()), 0.5*a.dMin(),
+                it == wallOverrides_.end() ? nullptr : &it->second, true
+            );
+        }
+    }
+    built_ = true;
+}

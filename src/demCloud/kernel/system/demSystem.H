@@ -1,0 +1,215 @@
+/*---------------------------------------------------------------------------*\
+    demFoam: CFD-DEM for OpenFOAM v1912
+    License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    The DEM kernel's main object: particles, walls, materials, contact model
+    and the step loop
+
+        half kick -> drift (wrap, rebuild if max displacement > skin/2)
+        -> forces (gravity/buoyancy/external, pair contacts, wall contacts)
+        -> half kick + NaN/Inf check
+
+    (velocity Verlet: second order in position, symplectic for conservative
+    forces, one force evaluation per step; see docs/dem-kernel.md).
+
+    Usage from the OpenFOAM layer
+        demSystem s(table, settings);     // table: demSpeciesTable
+        s.walls().addCylinder(...);
+        s.addParticle(id, species, d, x, v);
+        s.initialise(dt);                 // stability report, throws
+        each fluid step: write s.particles().fExt, s.advance(deltaTFluid)
+\*---------------------------------------------------------------------------*/
+#ifndef demSystem_H
+#define demSystem_H
+
+#include "demContactModels.H"
+#include "demErrors.H"
+#include "demExchange.H"
+#include "demNeighbourSearch.H"
+#include "demParticles.H"
+#include "demSpecies.H"
+#include "demStability.H"
+#include "demWalls.H"
+
+#include <array>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace Foam
+{
+namespace dem
+{
+
+struct demSettings
+{
+    std::string contactModel = "linearSpringDashpot";
+    vec3 gravity = vec3(0, 0, -9.81);
+    double skin = 0;               //!< absolute [m]; <= 0: skinFactor*d_max
+    double skinFactor = 0.1;
+    double timeStepRatio = 10;     //!< require dt <= t_c,min/ratio
+    bool autoSubStep = false;      //!< sub-step instead of refusing dt
+    double fluidDensity = 0;       //!< buoyancy: F_B = -rho_f V g
+    double maxInitialOverlap = 0.05;  //!< fraction of the smaller radius
+    bool checkFinite = true;       //!< NaN/Inf check each step
+    //- Reorder the particle storage along a Morton curve every n list
+    //  builds (0: never). Results are bitwise unaffected; storage indices
+    //  then change inside step()/advance(): map particles by particles().id
+    int reorderInterval = 0;
+    //- Sum each particle's pair forces in increasing partner id (bitwise
+    //  independent of storage order, ghosts, decomposition); false: scatter
+    //  in list order (faster, reproducible only for the same storage order)
+    bool deterministicSum = true;
+    demPeriodicBox periodic;
+
+    void validate() const;
+};
+
+class demSystem
+{
+public:
+    struct wallSlot
+    {
+        std::uint32_t p;
+        std::uint32_t w;
+        vec3 hist;
+    };
+
+private:
+    demSpeciesTable table_;
+    demSettings settings_;
+    contactModelType model_;
+    demParticles particles_;
+    demWalls walls_;
+    demNeighbourSearch search_;
+
+    std::vector<demPairSlot> pairs_;
+    std::vector<vec3> pairHist_;    //!< tangential springs, parallel to pairs_
+    std::vector<std::uint32_t> incStart_;  //!< CSR: pair ends of each particle
+    std::vector<std::uint32_t> inc_;       //!< (pair << 1 | b-side), by partner id
+    std::vector<vec3> contactF_;    //!< force on a of each contact this step
+    std::vector<vec3> contactG_;    //!< n x F_t of each contact (torque = -r G)
+    std::vector<std::pair<particleId, particleId>> pairKeys_;
+    std::vector<std::pair<std::uint32_t, particleId>> planeKeys_;
+    std::vector<std::pair<std::uint32_t, particleId>> cylKeys_;
+    std::vector<wallSlot> planeSlots_;
+    std::vector<wallSlot> cylSlots_;
+    std::vector<std::uint32_t> triCandStart_;   //!< CSR per (surface, particle) entry
+    std::vector<std::uint32_t> triCandParticle_;
+    std::vector<std::uint32_t> triCandSurface_;
+    std::vector<std::uint32_t> triCand_;
+    //- Contact histories of a (surface, particle) entry: up to maxTriContacts
+    //  features (face/edge/vertex keys) with their tangential springs
+    static constexpr int maxTriContacts = 6;
+    struct triHistory
+    {
+        int n = 0;
+        std::array<std::uint64_t, maxTriContacts> key{};
+        std::array<vec3, maxTriContacts> hist;
+    };
+    std::vector<triHistory> triHist_;                       //!< per entry
+    std::vector<std::pair<std::uint32_t, particleId>> triKeys_;  //!< (surface, id)
+
+    demExchange* exchange_ = nullptr;   //!< parallel hooks (not owned)
+    //- Imported springs waiting for the next list build
+    std::vector<std::pair<std::pair<particleId, particleId>, vec3>> pendingPairs_;
+    std::vector<std::pair<std::pair<std::uint32_t, particleId>, vec3>> pendingPlanes_;
+    std::vector<std::pair<std::pair<std::uint32_t, particleId>, vec3>> pendingCyls_;
+    std::vector<std::pair<std::pair<std::uint32_t, particleId>, std::pair<std::uint64_t, vec3>>>
+        pendingTri_;
+
+    std::vector<vec3> x0_;     //!< positions at the last build
+    std::vector<vec3> vEnd_;   //!< predicted end-of-step velocity (dashpots)
+    std::vector<vec3> wEnd_;   //!< predicted end-of-step angular velocity
+    double skin_ = 0;
+    double dt_ = 0;            //!< requested step
+    double dtSub_ = 0;         //!< sub-step actually integrated
+    stabilityReport report_;
+    bool initialised_ = false;
+    bool needRebuild_ = true;
+    long step_ = 0;
+    double time_ = 0;
+    std::size_t nRebuilds_ = 0;
+    std::size_t nContacts_ = 0;
+    std::size_t nWallContacts_ = 0;
+
+    void rebuild();
+    void computeForces(double dtHist);
+    template<class Model, bool Gather> void pairForces(double dtHist);
+    template<class Model> void wallForces(double dtHist);
+    void buildWallCandidates();
+    void checkInitialOverlaps() const;
+    void substep();
+
+public:
+    demSystem(const demSpeciesTable& table, const demSettings& settings);
+
+    demParticles& particles() { return particles_; }
+    const demParticles& particles() const { return particles_; }
+    demWalls& walls() { return walls_; }
+    const demWalls& walls() const { return walls_; }
+    const demSpeciesTable& species() const { return table_; }
+    const demSettings& settings() const { return settings_; }
+    contactModelType model() const { return model_; }
+
+    //- Add a particle of species s with diameter d; returns storage index
+    std::size_t addParticle
+    (
+        particleId id, int s, double d, const vec3& x,
+        const vec3& v = vec3::Zero(), const vec3& omega = vec3::Zero(),
+        bool ghost = false
+    );
+    void removeParticle(std::size_t i);
+    //- Call after changing particle storage directly (add/remove/reorder)
+    void markModified() { needRebuild_ = true; }
+    //- Reorder storage by stable id (better locality of the pair loop)
+    void sortById();
+
+    //- Stability analysis + dt check, initial overlap check, first forces
+    //  (restartForces: keep the f/torque already in the arrays, e.g. read
+    //  from a restart, instead of evaluating them)
+    const stabilityReport& initialise(double dt, bool restartForces = false);
+
+    //- Parallel hooks, called between drift and forces every step (the
+    //  object is not owned; nullptr: serial)
+    void setExchange(demExchange* e) { exchange_ = e; }
+
+    //- Contact springs of every particle (index = storage index): pair
+    //  records appear for both partners
+    void historyByParticle(std::vector<std::vector<historyRecord>>& out) const;
+
+    //- Springs of particle id (after a migration or a restart); taken into
+    //  the lists at the next build (which this requests)
+    void importHistory(particleId id, const std::vector<historyRecord>& records);
+
+    //- Rebuild the neighbour and wall lists now
+    void rebuildLists() { rebuild(); }
+    //- Change the step (re-checked)
+    void setTimeStep(double dt);
+
+    //- One step of dt (nSubSteps DEM steps)
+    void step();
+    //- Integrate over deltaT (e.g. one fluid step) with steps <= dt
+    void advance(double deltaT);
+
+    const stabilityReport& stability() const { return report_; }
+    long stepIndex() const { return step_; }
+    double time() const { return time_; }
+    double timeStep() const { return dt_; }
+    double skin() const { return skin_; }
+    std::size_t nRebuilds() const { return nRebuilds_; }
+    //- Touching particle pairs / wall contacts at the last evaluation
+    std::size_t nContacts() const { return nContacts_; }
+    std::size_t nWallContacts() const { return nWallContacts_; }
+    std::size_t nPairSlots() const { return pairs_.size(); }
+    double kineticEnergy() const;
+    std::size_t memoryBytes() const;
+    //- Tangential spring of the pair (ida, idb), zero if none
+    vec3 pairHistory(particleId ida, particleId idb) const;
+};
+
+} // namespace dem
+} // namespace Foam
+
+#endif
