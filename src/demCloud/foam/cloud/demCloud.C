@@ -141,6 +141,9 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     species_(readDemSpeciesList(dict_)),
     system_(),
     timeStep_(readPositiveScalar(dict_, "timeStep")),
+    snapshots_(),
+    snapshotInterval_(0),
+    nextSnapshot_(GREAT),
     restartForces_(false),
     clock_(),
     wallTime_(0),
@@ -162,6 +165,22 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     applyDemWallMotions(wallMotions_, mesh_.time().value(), system_->walls());
 
     readParticles();
+
+    if (dict_.found("snapshots"))
+    {
+        const dictionary& sd = dict_.subDict("snapshots");
+        snapshotInterval_ = readPositiveScalar(sd, "interval");
+        const scalar t = mesh_.time().value();
+        snapshots_.reset
+        (
+            new demSnapshotWriter
+            (
+                mesh_.time().globalPath()/"VTK"/(cloudName_ + "Snapshots"),
+                cloudName_, t
+            )
+        );
+        nextSnapshot_ = t + snapshotInterval_;
+    }
 
     if (Pstream::parRun())
     {
@@ -222,6 +241,11 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
             << "Cloud " << cloudName_ << " at time " << mesh_.time().timeName()
             << ": " << err.what() << exit(FatalError);
     }
+
+    if (snapshots_)
+    {
+        snapshots_->write(columns(false), mesh_.time().value());
+    }
 }
 
 
@@ -262,15 +286,25 @@ void Foam::demCloud::evolve()
     }
     wallTime_ += clock_.elapsedTime() - t0;
     simulatedSinceStart_ += deltaT;
+
+    const scalar t = mesh_.time().value();
+    if (snapshots_ && t >= nextSnapshot_ - 1e-6*snapshotInterval_)
+    {
+        snapshots_->write(columns(false), t);
+        while (nextSnapshot_ <= t + 1e-6*snapshotInterval_)
+        {
+            nextSnapshot_ += snapshotInterval_;
+        }
+    }
 }
 
 
-Foam::demParticleColumns Foam::demCloud::columns() const
+Foam::demParticleColumns Foam::demCloud::columns(bool withState) const
 {
     demParticleColumns c;
     const auto& P = system_->particles();
     std::vector<std::vector<dem::historyRecord>> histories;
-    system_->historyByParticle(histories);
+    if (withState) system_->historyByParticle(histories);
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         if (P.ghost[i]) continue;
@@ -280,6 +314,7 @@ Foam::demParticleColumns Foam::demCloud::columns() const
             2*P.radius[i], P.species[i],
             label(dem::origProcOf(P.id[i])), label(dem::origIdOf(P.id[i]))
         );
+        if (!withState) continue;
         const std::vector<dem::historyRecord>& records = histories[i];
         labelList keys(5*records.size());
         vectorField values(records.size());

@@ -31,7 +31,14 @@ Description
     wallMaterials { ... }                 // demWallPatches.H
     walls { ... }
     insertion { ... }                     // demRandomInsertion.H
+    snapshots                             // optional: the "graphic process"
+    {
+        interval    0.02;                 // simulated s between snapshots
+    }
     \endverbatim
+
+    Snapshots (VTK PolyData + a ParaView .pvd collection, demSnapshotWriter)
+    go to VTK/<cloudName>Snapshots while the run goes.
 
     Log lines at every write: simulated time, DEM steps done, particles,
     contacts, kinetic energy, wall time per simulated second and the
@@ -51,6 +58,7 @@ SourceFiles
 #include "demSystem.H"
 #include "demProcessorExchange.H"
 #include "demWallPatches.H"
+#include "demSnapshotWriter.H"
 
 #include <memory>
 #include <vector>
@@ -71,6 +79,11 @@ class demCloud
 
         //- Wall motions with their start times
         List<demScheduledMotion> wallMotions_;
+
+        //- Run-time snapshots (absent unless 'snapshots' is given)
+        std::unique_ptr<demSnapshotWriter> snapshots_;
+        scalar snapshotInterval_;
+        scalar nextSnapshot_;
 
         //- Read forces of the last evaluation with the particles (restart)
         bool restartForces_;
@@ -115,8 +128,9 @@ public:
         //- Advance the particles over the current time step of the case
         void evolve();
 
-        //- This processor's particles as columns (ghosts excluded)
-        demParticleColumns columns() const;
+        //- This processor's particles as columns (ghosts excluded), with
+        //  their forces and contact histories unless withState is false
+        demParticleColumns columns(bool withState = true) const;
 
         //- Write the particles at the current time; report progress
         void write();

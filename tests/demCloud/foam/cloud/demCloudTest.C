@@ -5,6 +5,8 @@
 #include "demCloud.H"
 #include "demCloudIO.H"
 #include "mathematicalConstants.H"
+#include "IFstream.H"
+#include "OSspecific.H"
 
 using namespace Foam;
 
@@ -80,4 +82,29 @@ TEST(demCloud, wallPatchTheMeshLacksIsRefused)
     ASSERT_EQ(c->run("sed -i 's|^    walls$|    drumWall|' constant/demCloudProperties"), 0);
     const std::string msg = demTest::fatalMessage([&] { demCloud cloud(c->mesh()); });
     EXPECT_NE(msg.find("Wall 'drumWall' is not a patch of the mesh"), std::string::npos) << msg;
+}
+
+
+TEST(demCloud, snapshotsAreWrittenWhileTheRunGoes)
+{
+    auto c = demTest::meshedDemBox();
+    ASSERT_EQ(c->run("demInsertParticles"), 0);
+    ASSERT_EQ(c->run("echo 'snapshots { interval 0.002; }' >> constant/demCloudProperties"), 0);
+    Time& runTime = c->runTime();
+    demCloud cloud(c->mesh());
+    runTime.setDeltaT(1e-3);
+    for (int k = 0; k < 10; ++k)
+    {
+        ++runTime;
+        cloud.evolve();
+    }
+    // the initial state, then every 2 ms: 0, 0.002, ..., 0.01
+    const fileName pvd = c->dir() + "/VTK/demCloudSnapshots/demCloud.pvd";
+    ASSERT_TRUE(isFile(pvd)) << pvd;
+    IFstream is(pvd);
+    label n = 0;
+    string line;
+    while (is.getLine(line)) if (line.find("<DataSet") != string::npos) ++n;
+    EXPECT_EQ(n, 6);
+    EXPECT_TRUE(isFile(c->dir() + "/VTK/demCloudSnapshots/demCloud_000005.vtp"));
 }
