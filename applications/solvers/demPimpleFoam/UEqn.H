@@ -12,6 +12,12 @@ fvVectorMatrix UEqn
     fvOptions(alphac, U)
 );
 
+// the cell-summed drag of the particles (twoWay), implicit in U
+if (coupling.valid() && coupling->twoWay())
+{
+    UEqn += coupling->momentumSink(U);
+}
+
 UEqn.relax();
 
 fvOptions.constrain(UEqn);

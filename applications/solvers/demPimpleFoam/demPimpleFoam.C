@@ -34,6 +34,7 @@ Usage
 #include "PhaseIncompressibleTurbulenceModel.H"
 #include "pimpleControl.H"
 #include "fvOptions.H"
+#include "demFluidCoupling.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -50,10 +51,19 @@ int main(int argc, char *argv[])
     #include "setRootCaseLists.H"
     #include "createTime.H"
     #include "createMesh.H"
+    #include "createDemCloud.H"
+
+    if (cloudPtr.valid() && couplingMode == demFluidCoupling::couplingMode::none)
+    {
+        #include "particlesOnly.H"
+        return 0;
+    }
+
     #include "createControl.H"
     #include "createTimeControls.H"
     #include "createFields.H"
     #include "createFvOptions.H"
+    #include "createCoupling.H"
     #include "initContinuityErrs.H"
 
     turbulence->validate();
@@ -73,7 +83,9 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        // The liquid fraction is held fixed within the step
+        // Exchange with the particles, then the DEM over this step; the
+        // liquid fraction is then held fixed within the step
+        #include "demExchange.H"
         alphacf = fvc::interpolate(alphac);
 
         while (pimple.loop())
@@ -93,6 +105,10 @@ int main(int argc, char *argv[])
         }
 
         runTime.write();
+        if (cloudPtr.valid() && runTime.writeTime())
+        {
+            cloudPtr->write();
+        }
 
         runTime.printExecutionTime(Info);
     }

@@ -5,6 +5,10 @@
 Description
     Structure-of-arrays particle storage. Ghosts (ghost[i] != 0) are read-only
     halo copies: they take part in contacts but are not integrated.
+    dragCoeff/uFluid: the fluid drag F = beta (uFluid - v), evaluated at every
+    DEM step with the particle's current (predicted) velocity, so that a
+    particle relaxes towards the fluid velocity over many DEM steps of one
+    fluid step instead of taking a force frozen at its start.
     fExt/tExt are the per-particle hooks for the fluid coupling (drag, lift,
     pressure gradient...): they are added to the contact forces each step and
     kept until the caller changes them.
@@ -31,6 +35,8 @@ public:
     std::vector<vec3> torque;   //!< total torque of the last evaluation
     std::vector<vec3> fExt;     //!< external force hook (fluid coupling)
     std::vector<vec3> tExt;     //!< external torque hook
+    std::vector<double> dragCoeff;  //!< fluid drag beta [kg/s]: F = beta (uFluid - v)
+    std::vector<vec3> uFluid;       //!< fluid velocity seen by the particle
     std::vector<double> radius;
     std::vector<double> mass;
     std::vector<double> inertia;  //!< 2/5 m r^2

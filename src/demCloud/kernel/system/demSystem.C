@@ -633,7 +633,8 @@ void Foam::dem::demSystem::computeForces(double dtHist)
     {
         const double r = P.radius[i];
         const double mB = P.mass[i] - rhoF*(4.0/3.0)*pi*r*r*r;  // buoyancy hook
-        P.f[i] = mB*g + P.fExt[i];
+        // fluid drag on the predicted end-of-step velocity (zero without fluid)
+        P.f[i] = mB*g + P.fExt[i] + P.dragCoeff[i]*(P.uFluid[i] - vEnd_[i]);
         P.torque[i] = P.tExt[i];
     }
     // predicted end-of-step velocities (set by substep; mid-step = end here

@@ -1,0 +1,264 @@
+/*---------------------------------------------------------------------------*\
+    demFoam: CFD-DEM for OpenFOAM v1912
+    License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "demFluidCoupling.H"
+#include "demSpeciesDict.H"
+#include "fvcGrad.H"
+#include "fvmSup.H"
+#include "mathematicalConstants.H"
+
+Foam::demFluidCoupling::couplingMode Foam::demFluidCoupling::readMode
+(
+    const dictionary& cloudDict
+)
+{
+    if (!cloudDict.found("coupling")) return couplingMode::none;
+    const dictionary& d = cloudDict.subDict("coupling");
+    const word m = d.get<word>("mode");
+    if (m == "none") return couplingMode::none;
+    if (m == "oneWay") return couplingMode::oneWay;
+    if (m == "twoWay") return couplingMode::twoWay;
+    FatalIOErrorInFunction(d)
+        << "Unknown coupling 'mode' " << m << "; allowed: none oneWay twoWay"
+        << exit(FatalIOError);
+    return couplingMode::none;
+}
+
+
+namespace
+{
+
+Foam::word checkedName
+(
+    const Foam::dictionary& d,
+    const Foam::word& key,
+    const Foam::wordList& allowed
+)
+{
+    const Foam::word name = d.get<Foam::word>(key);
+    if (!allowed.found(name))
+    {
+        FatalIOErrorInFunction(d)
+            << "Unknown '" << key << "' " << name << "; allowed: " << allowed
+            << Foam::exit(Foam::FatalIOError);
+    }
+    return name;
+}
+
+} // End anonymous namespace
+
+
+Foam::demFluidCoupling::demFluidCoupling(const fvMesh& mesh, demCloud& cloud)
+:
+    mesh_(mesh),
+    cloud_(cloud),
+    mode_(readMode(cloud.dict())),
+    drag_(checkedName(cloud.dict().subDict("coupling"), "drag", demDragModel::names())),
+    voidFraction_
+    (
+        mesh,
+        checkedName(cloud.dict().subDict("coupling"), "voidFraction", demVoidFraction::names())
+    ),
+    alphacMin_(cloud.dict().subDict("coupling").get<scalar>("alphacMin")),
+    pressureGradientForce_
+    (
+        cloud.dict().subDict("coupling").getOrDefault<bool>("pressureGradientForce", true)
+    ),
+    rhoFluid_(readPositiveScalar(cloud.dict().subDict("coupling"), "rhoFluid")),
+    alphaParticles_
+    (
+        IOobject("alphaParticles", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0),
+        "zeroGradient"
+    ),
+    Kd_
+    (
+        IOobject("demDragCoefficient", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar("zero", dimless/dimTime, 0)
+    ),
+    Sd_
+    (
+        IOobject("demDragSource", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedVector("zero", dimVelocity/dimTime, Zero)
+    ),
+    nClipped_(0)
+{
+    const dictionary& d = cloud.dict().subDict("coupling");
+    if (!(alphacMin_ > 0 && alphacMin_ < 1))
+    {
+        FatalIOErrorInFunction(d)
+            << "Keyword 'alphacMin' = " << alphacMin_ << " is out of range: "
+            << "allowed range (0, 1)" << exit(FatalIOError);
+    }
+    const scalar rhoB = cloud.system().settings().fluidDensity;
+    if (mag(rhoB - rhoFluid_) > 1e-12*rhoFluid_)
+    {
+        FatalIOErrorInFunction(cloud.dict())
+            << "Keyword 'fluidDensity' = " << rhoB << " (buoyancy of the "
+            << "particles) differs from coupling/rhoFluid = " << rhoFluid_
+            << "; allowed: the same value" << exit(FatalIOError);
+    }
+    Info<< "demFluidCoupling: mode "
+        << (mode_ == couplingMode::twoWay ? "twoWay" : mode_ == couplingMode::oneWay ? "oneWay" : "none")
+        << ", drag " << d.get<word>("drag") << ", void fraction "
+        << d.get<word>("voidFraction") << ", alphacMin " << alphacMin_
+        << ", pressure-gradient force " << pressureGradientForce_ << endl;
+}
+
+
+void Foam::demFluidCoupling::update
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    const volScalarField& nu,
+    volScalarField& alphac
+)
+{
+    dem::demParticles& P = cloud_.system().particles();
+    voidFraction_.update(P);
+    const scalarField& V = mesh_.V();
+    const scalar pi = constant::mathematical::pi;
+
+    // Solid volume per cell -> liquid fraction, clipped
+    scalarField solid(mesh_.nCells(), Zero);
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        const scalar Vp = 4.0/3.0*pi*pow3(P.radius[i]);
+        for (label k = voidFraction_.begin(i); k < voidFraction_.end(i); ++k)
+        {
+            solid[voidFraction_.cell(k)] += voidFraction_.weight(k)*Vp;
+        }
+    }
+    label clipped = 0;
+    forAll(solid, c)
+    {
+        scalar a = 1 - solid[c]/V[c];
+        if (a < alphacMin_)
+        {
+            a = alphacMin_;
+            ++clipped;
+        }
+        alphaParticles_[c] = a;
+    }
+    alphaParticles_.correctBoundaryConditions();
+    reduce(clipped, sumOp<label>());
+    if (clipped)
+    {
+        nClipped_ += clipped;
+        WarningInFunction
+            << clipped << " cells with a liquid fraction below alphacMin "
+            << alphacMin_ << " clipped at time " << mesh_.time().timeName()
+            << " (" << nClipped_ << " so far)" << endl;
+    }
+    if (twoWay())
+    {
+        alphac = alphaParticles_;
+    }
+
+    // Per particle: fluid velocity, drag coefficient, pressure-gradient force
+    const volVectorField gradp(fvc::grad(p));
+    const scalar dtDEM =
+        cloud_.system().timeStep()/cloud_.system().stability().nSubSteps;
+    Kd_ = dimensionedScalar("zero", Kd_.dimensions(), 0);
+    Sd_ = dimensionedVector("zero", Sd_.dimensions(), Zero);
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        if (P.ghost[i])
+        {
+            P.dragCoeff[i] = 0;
+            continue;
+        }
+        vector u(Zero), gp(Zero);
+        scalar a = 0, nui = 0;
+        for (label k = voidFraction_.begin(i); k < voidFraction_.end(i); ++k)
+        {
+            const label c = voidFraction_.cell(k);
+            const scalar w = voidFraction_.weight(k);
+            u += w*U[c];
+            gp += w*gradp[c];
+            a += w*alphaParticles_[c];
+            nui += w*nu[c];
+        }
+        const vector v(P.v[i][0], P.v[i][1], P.v[i][2]);
+        const scalar d = 2*P.radius[i];
+        const scalar beta = drag_.beta(d, a, mag(u - v), rhoFluid_, nui);
+        if (beta*dtDEM > P.mass[i])
+        {
+            FatalErrorInFunction
+                << "DEM particle origId " << label(dem::origIdOf(P.id[i]))
+                << " (d = " << d << ") has a drag response time m/beta = "
+                << P.mass[i]/beta << " s shorter than the DEM step " << dtDEM
+                << " s: its drag cannot be integrated stably; reduce "
+                << "'timeStep' in demCloudProperties below " << P.mass[i]/beta
+                << exit(FatalError);
+        }
+        P.dragCoeff[i] = beta;
+        P.uFluid[i] = dem::vec3(u.x(), u.y(), u.z());
+        const scalar Vp = pi/6*pow3(d);
+        const vector fp = pressureGradientForce_ ? -Vp*rhoFluid_*gp : vector::zero;
+        P.fExt[i] = dem::vec3(fp.x(), fp.y(), fp.z());
+
+        // the fluid's share: -beta (u - v) distributed with the same weights
+        for (label k = voidFraction_.begin(i); k < voidFraction_.end(i); ++k)
+        {
+            const label c = voidFraction_.cell(k);
+            const scalar w = voidFraction_.weight(k)/(rhoFluid_*V[c]);
+            Kd_[c] += w*beta;
+            Sd_[c] += w*beta*v;
+        }
+    }
+}
+
+
+Foam::tmp<Foam::fvVectorMatrix> Foam::demFluidCoupling::momentumSink
+(
+    volVectorField& U
+) const
+{
+    tmp<fvVectorMatrix> tm(fvm::Sp(Kd_, U));
+    tm.ref() -= Sd_;
+    return tm;
+}
+
+
+Foam::scalar Foam::demFluidCoupling::cellSolidVolume() const
+{
+    return gSum((1 - alphaParticles_.primitiveField())*mesh_.V());
+}
+
+
+Foam::scalar Foam::demFluidCoupling::particleVolume() const
+{
+    const dem::demParticles& P = cloud_.system().particles();
+    scalar v = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        if (!P.ghost[i]) v += 4.0/3.0*constant::mathematical::pi*pow3(P.radius[i]);
+    }
+    return returnReduce(v, sumOp<scalar>());
+}
+
+
+Foam::vector Foam::demFluidCoupling::fluidSinkTotal(const volVectorField& U) const
+{
+    return gSum((Kd_.field()*U.primitiveField() - Sd_.field())*mesh_.V())*rhoFluid_;
+}
+
+
+Foam::vector Foam::demFluidCoupling::particleDragTotal() const
+{
+    const dem::demParticles& P = cloud_.system().particles();
+    vector f(Zero);
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        if (P.ghost[i]) continue;
+        const dem::vec3 F = P.dragCoeff[i]*(P.uFluid[i] - P.v[i]);
+        f += vector(F[0], F[1], F[2]);
+    }
+    return returnReduce(f, sumOp<vector>());
+}

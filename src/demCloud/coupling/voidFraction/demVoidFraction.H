@@ -1,0 +1,69 @@
+/*---------------------------------------------------------------------------*\
+    demFoam: CFD-DEM for OpenFOAM v1912
+    License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    The kernel that maps particles to cells: for each particle a list of
+    (cell, weight) with weights summing to 1. It gives, with the same weights,
+    the solid volume of each cell (1 - alphac = sum_i w_ic V_i / V_c), the
+    fluid velocity a particle sees (sum_c w_ic U_c) and the share of each
+    particle force a cell's fluid receives (sum_i w_ic F_i / V_c), so that
+    particle volume and exchanged momentum are conserved exactly.
+
+    centre   all of a particle in the cell of its centre
+    divided  15 sample points (the centre, 6 on the axes and 8 on the
+             diagonals at 0.75 r) each carrying 1/15 of the particle: smooth
+             when a cell is not much larger than a particle. A sample point
+             outside this processor's cells counts for the centre's cell
+             (volume stays conserved; the smoothing is one-sided there).
+
+SourceFiles
+    demVoidFraction.C
+\*---------------------------------------------------------------------------*/
+
+#ifndef demVoidFraction_H
+#define demVoidFraction_H
+
+#include "fvMesh.H"
+#include "DynamicList.H"
+#include "demParticles.H"
+
+namespace Foam
+{
+
+class demVoidFraction
+{
+public:
+
+    enum class model { centre, divided };
+
+private:
+
+    const fvMesh& mesh_;
+    model model_;
+
+    //- CSR lists of the last update: particle i has entries
+    //  start_[i] .. start_[i+1]-1 of cell_ and weight_
+    DynamicList<label> start_;
+    DynamicList<label> cell_;
+    DynamicList<scalar> weight_;
+
+public:
+
+    demVoidFraction(const fvMesh& mesh, const word& modelName);
+
+    static wordList names();
+
+    //- Locate every real particle (ghosts get no entries); FatalError for a
+    //  particle whose centre is outside this processor's cells
+    void update(const dem::demParticles& P);
+
+    label begin(label i) const { return start_[i]; }
+    label end(label i) const { return start_[i + 1]; }
+    label cell(label k) const { return cell_[k]; }
+    scalar weight(label k) const { return weight_[k]; }
+};
+
+} // End namespace Foam
+
+#endif

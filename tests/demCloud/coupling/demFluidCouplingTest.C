@@ -1,0 +1,129 @@
+// The fluid-particle exchange conserves what it exchanges: the solid volume
+// the cells receive is the particles' volume, and the momentum sink the fluid
+// receives is the drag on the particles, for both void-fraction kernels; the
+// drag laws have the Stokes limit; bad coupling input is refused.
+#include "demTestCase.H"
+#include "demFluidCoupling.H"
+#include "demDragModel.H"
+#include "mathematicalConstants.H"
+
+#include <gtest/gtest.h>
+
+using namespace Foam;
+
+namespace
+{
+
+struct coupledBox
+{
+    std::unique_ptr<demTest::foamCase> c;
+    std::unique_ptr<demCloud> cloud;
+    std::unique_ptr<demFluidCoupling> coupling;
+};
+
+coupledBox makeCoupledBox(const std::string& couplingEntries)
+{
+    coupledBox b;
+    b.c.reset(new demTest::foamCase("demBox"));
+    EXPECT_EQ(b.c->run("blockMesh"), 0);
+    EXPECT_EQ(b.c->run("demInsertParticles"), 0);
+    const std::string add =
+        "printf 'fluidDensity 1000;\\ncoupling { " + couplingEntries
+      + " }\\n' >> constant/demCloudProperties";
+    EXPECT_EQ(b.c->run(add), 0);
+    b.cloud.reset(new demCloud(b.c->mesh()));
+    b.coupling.reset(new demFluidCoupling(b.c->mesh(), *b.cloud));
+    return b;
+}
+
+std::string fatalMessage(const std::function<void()>& f)
+{
+    try { f(); } catch (const Foam::error& e) { return e.message(); }
+    return "";
+}
+
+} // End anonymous namespace
+
+
+TEST(demFluidCoupling, volumeAndMomentumAreConservedByBothKernels)
+{
+    for (const char* model : {"centre", "divided"})
+    {
+        coupledBox b = makeCoupledBox
+        (
+            std::string("mode twoWay; drag DiFelice; voidFraction ") + model
+          + "; alphacMin 0.05; rhoFluid 1000;"
+        );
+        const fvMesh& mesh = b.c->mesh();
+        volVectorField U
+        (
+            IOobject("U", mesh.time().timeName(), mesh), mesh,
+            dimensionedVector("zero", dimVelocity, Zero), "zeroGradient"
+        );
+        // a shear flow, so that every particle sees another velocity
+        U.primitiveFieldRef() = vector(1, 0, 0)*mesh.C().component(1)/0.05;
+        volScalarField p
+        (
+            IOobject("p", mesh.time().timeName(), mesh), mesh,
+            dimensionedScalar("zero", sqr(dimVelocity), 0), "zeroGradient"
+        );
+        volScalarField nu
+        (
+            IOobject("nu", mesh.time().timeName(), mesh), mesh,
+            dimensionedScalar("nu", sqr(dimLength)/dimTime, 1e-6), "zeroGradient"
+        );
+        volScalarField alphac
+        (
+            IOobject("alphac", mesh.time().timeName(), mesh), mesh,
+            dimensionedScalar("one", dimless, 1), "zeroGradient"
+        );
+        b.coupling->update(U, p, nu, alphac);
+
+        const scalar Vp = b.coupling->particleVolume();
+        EXPECT_NEAR(b.coupling->cellSolidVolume(), Vp, 1e-12*Vp) << model;
+        EXPECT_NEAR(gSum((1 - alphac.primitiveField())*mesh.V()), Vp, 1e-12*Vp) << model;
+
+        const vector F = b.coupling->particleDragTotal();
+        const vector S = b.coupling->fluidSinkTotal(U);
+        EXPECT_GT(mag(F), 0) << model;
+        EXPECT_LT(mag(F - S), 1e-10*mag(F)) << model << ": drag " << mag(F) << " sink " << mag(S);
+    }
+}
+
+
+TEST(demFluidCoupling, dragLawsHaveTheStokesLimit)
+{
+    const scalar d = 1e-4, rho = 1000, nu = 1e-6;
+    const scalar stokes = 3*constant::mathematical::pi*rho*nu*d;
+    EXPECT_NEAR(demDragModel("SchillerNaumann").beta(d, 1, 1e-9, rho, nu), stokes, 1e-5*stokes);
+    EXPECT_NEAR(demDragModel("Gidaspow").beta(d, 1 - 1e-9, 1e-9, rho, nu), stokes, 1e-5*stokes);
+    // Di Felice's fit is not exact at Re -> 0: within its fit accuracy
+    EXPECT_NEAR(demDragModel("DiFelice").beta(d, 1, 1e-7, rho, nu), stokes, 0.1*stokes);
+    // Ergun in a dense bed: (150 (1-alpha)/alpha + 1.75 Re) mu V_p/d^2
+    const scalar Vp = constant::mathematical::pi/6*pow3(d);
+    const scalar ergun = (150*0.6/0.4 + 1.75*d*0.01/nu)*rho*nu*Vp/(d*d);
+    EXPECT_NEAR(demDragModel("Gidaspow").beta(d, 0.4, 0.01, rho, nu), ergun, 1e-12*ergun);
+}
+
+
+TEST(demFluidCoupling, badCouplingInputIsRefused)
+{
+    struct badCase { std::string entries, expect; };
+    for (const badCase& b :
+    {
+        badCase{"mode sideWays; drag DiFelice; voidFraction centre; alphacMin 0.3; rhoFluid 1000;",
+                "allowed: none oneWay twoWay"},
+        badCase{"mode twoWay; drag Stokes; voidFraction centre; alphacMin 0.3; rhoFluid 1000;",
+                "SchillerNaumann"},
+        badCase{"mode twoWay; drag DiFelice; voidFraction smooth; alphacMin 0.3; rhoFluid 1000;",
+                "divided"},
+        badCase{"mode twoWay; drag DiFelice; voidFraction centre; alphacMin 1.5; rhoFluid 1000;",
+                "Keyword 'alphacMin' = 1.5 is out of range: allowed range (0, 1)"},
+        badCase{"mode twoWay; drag DiFelice; voidFraction centre; alphacMin 0.3; rhoFluid 998;",
+                "differs from coupling/rhoFluid"},
+    })
+    {
+        const std::string msg = fatalMessage([&] { makeCoupledBox(b.entries); });
+        EXPECT_NE(msg.find(b.expect), std::string::npos) << b.entries << ": " << msg;
+    }
+}
