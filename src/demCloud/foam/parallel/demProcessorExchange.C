@@ -109,6 +109,36 @@ struct particleState
     }
 };
 
+//- Send each neighbour its ghosts, add the ones received (recv: their
+//  storage indices, -1 for a particle this processor has already)
+void exchangeGhosts
+(
+    const labelList& neighbours_,
+    dem::demSystem& s,
+    const std::vector<byteBuffer>& out,
+    std::unordered_set<dem::particleId>& present,
+    List<DynamicList<label>>& recv
+)
+{
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    forAll(neighbours_, n) out[n].send(pBufs, neighbours_[n]);
+    pBufs.finishedSends();
+    forAll(neighbours_, n)
+    {
+        byteBuffer in;
+        in.receive(pBufs, neighbours_[n]);
+        while (!in.done())
+        {
+            const particleState st = particleState::get(in);
+            // a particle this processor has already (own or ghost) is dropped
+            recv[n].append
+            (
+                present.insert(st.id).second ? label(st.addTo(s, true)) : -1
+            );
+        }
+    }
+}
+
 } // End anonymous namespace
 
 
@@ -383,29 +413,7 @@ void Foam::demProcessorExchange::buildGhosts(dem::demSystem& s)
         }
     }
 
-    // Receive stage 1
-    {
-        PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
-        forAll(neighbours_, n) out[n].send(pBufs, neighbours_[n]);
-        pBufs.finishedSends();
-        forAll(neighbours_, n)
-        {
-            byteBuffer in;
-            in.receive(pBufs, neighbours_[n]);
-            while (!in.done())
-            {
-                const particleState st = particleState::get(in);
-                if (present.insert(st.id).second)
-                {
-                    recv1_[n].append(label(st.addTo(s, true)));
-                }
-                else
-                {
-                    recv1_[n].append(-1);
-                }
-            }
-        }
-    }
+    exchangeGhosts(neighbours_, s, out, present, recv1_);
 
     // Stage 2: forward the new ghosts to the other neighbours they are near
     // (processors meeting only at an edge or corner). The owner, the
@@ -428,28 +436,7 @@ void Foam::demProcessorExchange::buildGhosts(dem::demSystem& s)
             }
         }
     }
-    {
-        PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
-        forAll(neighbours_, n) out2[n].send(pBufs, neighbours_[n]);
-        pBufs.finishedSends();
-        forAll(neighbours_, n)
-        {
-            byteBuffer in;
-            in.receive(pBufs, neighbours_[n]);
-            while (!in.done())
-            {
-                const particleState st = particleState::get(in);
-                if (present.insert(st.id).second)
-                {
-                    recv2_[n].append(label(st.addTo(s, true)));
-                }
-                else
-                {
-                    recv2_[n].append(-1);
-                }
-            }
-        }
-    }
+    exchangeGhosts(neighbours_, s, out2, present, recv2_);
 }
 
 
