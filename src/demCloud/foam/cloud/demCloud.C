@@ -207,6 +207,16 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
             )
         );
         system_->setExchange(exchange_.get());
+        if (IOstream::defaultPrecision() < 17)
+        {
+            WarningInFunction
+                << "writePrecision " << IOstream::defaultPrecision()
+                << " < 17 in system/controlDict: decomposePar and "
+                << "reconstructPar copy the particle fields with it, so a "
+                << "decomposed start and a reconstructed result are rounded "
+                << "(the run then differs from the serial one at round-off)"
+                << endl;
+        }
         Info<< "demCloud " << cloudName_ << ": halo width " << halo
             << " m, processor neighbours of the master "
             << exchange_->neighbours() << endl;
