@@ -66,6 +66,42 @@ Foam::dem::demSettings Foam::demCloud::readSettings() const
     );
     s.gravity = toVec3(g.value());
 
+    // Periodic directions (axis-aligned), over the mesh's extent
+    if (dict_.found("periodic"))
+    {
+        const dictionary& pd = dict_.subDict("periodic");
+        const wordList dirs = pd.get<wordList>("directions");
+        const boundBox local(mesh_.points(), false);
+        const boundBox global(mesh_.points(), true);
+        const wordList axes({"x", "y", "z"});
+        for (const word& d : dirs)
+        {
+            if (!axes.found(d))
+            {
+                FatalIOErrorInFunction(pd)
+                    << "Unknown periodic direction '" << d << "'; allowed: x y z"
+                    << exit(FatalIOError);
+            }
+            const direction k = direction(axes.find(d));
+            s.periodic.periodic[k] = true;
+            s.periodic.lo[k] = global.min()[k];
+            s.periodic.hi[k] = global.max()[k];
+            // a wrapped particle must stay on its processor
+            const scalar L = global.max()[k] - global.min()[k];
+            label split =
+                (local.max()[k] - local.min()[k] < (1 - 1e-9)*L) ? 1 : 0;
+            reduce(split, maxOp<label>());
+            if (split)
+            {
+                FatalIOErrorInFunction(pd)
+                    << "The decomposition splits the periodic direction " << d
+                    << ": every processor's part of the mesh must span the"
+                    << " whole periodic length " << L << " m (decompose"
+                    << " across the other directions)" << exit(FatalIOError);
+            }
+        }
+    }
+
     s.timeStepRatio = dict_.getOrDefault<scalar>("timeStepRatio", 10);
     s.autoSubStep = dict_.getOrDefault<bool>("autoSubStep", false);
     s.skinFactor = dict_.getOrDefault<scalar>("skinFactor", 0.1);
@@ -318,9 +354,12 @@ Foam::demParticleColumns Foam::demCloud::columns(bool withState) const
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         if (P.ghost[i]) continue;
+        // inside the periodic box (the kernel wraps at its next rebuild)
+        dem::vec3 x = P.x[i];
+        system_->settings().periodic.wrap(x);
         c.append
         (
-            toVector(P.x[i]), toVector(P.v[i]), toVector(P.omega[i]),
+            toVector(x), toVector(P.v[i]), toVector(P.omega[i]),
             2*P.radius[i], P.species[i],
             label(dem::origProcOf(P.id[i])), label(dem::origIdOf(P.id[i]))
         );

@@ -31,6 +31,10 @@ Description
     wallMaterials { ... }                 // demWallPatches.H
     walls { ... }
     insertion { ... }                     // demRandomInsertion.H
+    periodic                              // optional: periodic directions
+    {                                     // over the mesh's extent (cyclic
+        directions  (z);                  // ends; not decomposed across)
+    }
     snapshots                             // optional: the "graphic process"
     {
         interval    0.02;                 // simulated s between snapshots

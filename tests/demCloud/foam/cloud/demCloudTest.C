@@ -108,3 +108,32 @@ TEST(demCloud, snapshotsAreWrittenWhileTheRunGoes)
     EXPECT_EQ(n, 6);
     EXPECT_TRUE(isFile(c->dir() + "/VTK/demCloudSnapshots/demCloud_000005.vtp"));
 }
+
+
+TEST(demCloud, periodicEndsKeepTheParticleAndItsVelocity)
+{
+    demTest::foamCase c("demPeriodicBox");
+    ASSERT_EQ(c.run("blockMesh"), 0);
+    // one particle near the upper end, moving +z at 1 m/s (no gravity)
+    demParticleColumns p;
+    p.append(vector(0.02, 0.03, 0.085), vector(0, 0, 1), Zero, 3.3e-3, 0, 0, 0);
+    writeDemCloud(c.mesh(), "demCloud", p);
+
+    Time& runTime = c.runTime();
+    demCloud cloud(c.mesh());
+    runTime.setDeltaT(1e-3);
+    for (int k = 0; k < 20; ++k)        // 20 mm: through the end at 90 mm
+    {
+        ++runTime;
+        cloud.evolve();
+    }
+    const auto& P = cloud.system().particles();
+    ASSERT_EQ(P.size(), 1u);
+    // it re-entered at z = 0 with the same velocity and cross-section position
+    EXPECT_NEAR(P.x[0][2], 0.085 + 0.020 - 0.090, 1e-12);
+    EXPECT_EQ(P.x[0][0], 0.02);
+    EXPECT_EQ(P.x[0][1], 0.03);
+    EXPECT_EQ(P.v[0][2], 1.0);
+    // and it is written inside the mesh
+    writeDemCloud(c.mesh(), "demCloud", cloud.columns());
+}
