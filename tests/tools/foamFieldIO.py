@@ -56,17 +56,3 @@ def read_cloud_field(path):
     arr = _parse_list(m.group(2), n) if n else np.zeros((0, 1))
     return arr[:, 0] if arr.shape[1] == 1 else arr
 
-
-def read_cell_centres(case_dir, time):
-    """Cell centres written by `postProcess -func writeCellCentres`."""
-    return read_internal_field(f"{case_dir}/{time}/C")
-
-
-def read_cloud_positions(path):
-    """The legacy 'positions' file of a cloud ((x y z) celli per particle): (n, 3)."""
-    text = _strip_header(open(path).read()).strip()
-    m = re.match(r"(\d+)\s*\((.*)\)\s*$", text, flags=re.S)
-    if not m:
-        raise ValueError(path + ": not a positions list")
-    rows = re.findall(r"\(\s*(" + _NUM + r")\s+(" + _NUM + r")\s+(" + _NUM + r")\s*\)", m.group(2))
-    return np.array(rows, dtype=float).reshape(int(m.group(1)), 3)

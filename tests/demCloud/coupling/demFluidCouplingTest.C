@@ -2,7 +2,7 @@
 // the cells receive is the particles' volume, and the momentum sink the fluid
 // receives is the drag on the particles, for both void-fraction kernels; the
 // drag laws have the Stokes limit; bad coupling input is refused.
-#include "demTestCase.H"
+#include "../foam/demFoamTestSupport.H"
 #include "demFluidCoupling.H"
 #include "demDragModel.H"
 #include "mathematicalConstants.H"
@@ -34,12 +34,6 @@ coupledBox makeCoupledBox(const std::string& couplingEntries)
     b.cloud.reset(new demCloud(b.c->mesh()));
     b.coupling.reset(new demFluidCoupling(b.c->mesh(), *b.cloud));
     return b;
-}
-
-std::string fatalMessage(const std::function<void()>& f)
-{
-    try { f(); } catch (const Foam::error& e) { return e.message(); }
-    return "";
 }
 
 } // End anonymous namespace
@@ -123,7 +117,7 @@ TEST(demFluidCoupling, badCouplingInputIsRefused)
                 "differs from coupling/rhoFluid"},
     })
     {
-        const std::string msg = fatalMessage([&] { makeCoupledBox(b.entries); });
+        const std::string msg = demTest::fatalMessage([&] { makeCoupledBox(b.entries); });
         EXPECT_NE(msg.find(b.expect), std::string::npos) << b.entries << ": " << msg;
     }
 }

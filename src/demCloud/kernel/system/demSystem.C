@@ -500,26 +500,22 @@ void Foam::dem::demSystem::wallForces(double dtHist)
 {
     demParticles& P = particles_;
     std::size_t nc = 0;
-    for (wallSlot& s : planeSlots_)
+    // analytic walls (planes, cylinders): one slot per candidate contact
+    auto analytic = [&](std::vector<wallSlot>& slots, const auto& walls)
     {
-        const demPlaneWall& W = walls_.planes[s.w];
-        vec3 n;
-        const double dist = W.distance(P.x[s.p], n);
-        if (dist >= P.radius[s.p]) { s.hist.setZero(); continue; }
-        wallContact<Model>(P, vEnd_, wEnd_, s.p, dist, n, W.motion,
-            table_.wallPair(W.material, P.species[s.p]), dtHist, s.hist);
-        ++nc;
-    }
-    for (wallSlot& s : cylSlots_)
-    {
-        const demCylinderWall& W = walls_.cylinders[s.w];
-        vec3 n;
-        const double dist = W.distance(P.x[s.p], n);
-        if (dist >= P.radius[s.p]) { s.hist.setZero(); continue; }
-        wallContact<Model>(P, vEnd_, wEnd_, s.p, dist, n, W.motion,
-            table_.wallPair(W.material, P.species[s.p]), dtHist, s.hist);
-        ++nc;
-    }
+        for (wallSlot& s : slots)
+        {
+            const auto& W = walls[s.w];
+            vec3 n;
+            const double dist = W.distance(P.x[s.p], n);
+            if (dist >= P.radius[s.p]) { s.hist.setZero(); continue; }
+            wallContact<Model>(P, vEnd_, wEnd_, s.p, dist, n, W.motion,
+                table_.wallPair(W.material, P.species[s.p]), dtHist, s.hist);
+            ++nc;
+        }
+    };
+    analytic(planeSlots_, walls_.planes);
+    analytic(cylSlots_, walls_.cylinders);
 
     // triangulated surfaces: face/edge/vertex without double counting
     struct hit

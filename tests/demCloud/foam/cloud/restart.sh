@@ -44,7 +44,7 @@ fi
 import sys, os
 sys.path.insert(0, os.path.join(os.environ["DEM_PROJECT_DIR"], "tests", "tools"))
 import numpy as np
-from foamFieldIO import read_cloud_field, read_cloud_positions
+from foamFieldIO import read_cloud_field
 def cloud(case):
     d = f"{case}/" + os.environ.get("END2", "0.05") + "/lagrangian/demCloud"
     ids = read_cloud_field(f"{d}/origId").astype(int)

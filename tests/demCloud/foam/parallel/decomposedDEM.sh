@@ -32,7 +32,7 @@ runIn "$work/parallel" reconstructPar -latestTime
 import sys, os
 sys.path.insert(0, os.path.join(os.environ["DEM_PROJECT_DIR"], "tests", "tools"))
 import numpy as np
-from foamFieldIO import read_cloud_field, read_cloud_positions
+from foamFieldIO import read_cloud_field
 read_x = lambda d: read_cloud_field(f"{d}/x")
 def cloud(case, t=os.environ.get("END", "0.05")):
     d = f"{case}/{t}/lagrangian/demCloud"
