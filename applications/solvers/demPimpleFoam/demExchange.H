@@ -1,8 +1,9 @@
-// Liquid fraction, particle forces and the fluid's momentum sink from the
-// particles at the start of the step, then the DEM over the step
+// The DEM over this step with the particle forces of the last fluid state,
+// then the liquid fraction at the particles' new positions and the fluid's
+// momentum sink from the drag impulses they received
 if (coupling.valid())
 {
     alphac.oldTime();
-    coupling->update(U, p, laminarTransport.nu()(), alphac);
     cloudPtr->evolve();
+    coupling->exchange(U, alphac);
 }

@@ -83,8 +83,8 @@ int main(int argc, char *argv[])
 
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        // Exchange with the particles, then the DEM over this step; the
-        // liquid fraction is then held fixed within the step
+        // The DEM over this step, then the exchange; the liquid fraction is
+        // held fixed within the fluid step
         #include "demExchange.H"
         alphacf = fvc::interpolate(alphac);
 
@@ -102,6 +102,12 @@ int main(int argc, char *argv[])
                 laminarTransport.correct();
                 turbulence->correct();
             }
+        }
+
+        // the particle forces for the next DEM advance from the new fluid
+        if (coupling.valid())
+        {
+            coupling->setParticleForces(U, p, laminarTransport.nu()());
         }
 
         runTime.write();

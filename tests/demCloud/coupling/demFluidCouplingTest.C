@@ -1,6 +1,7 @@
 // The fluid-particle exchange conserves what it exchanges: the solid volume
 // the cells receive is the particles' volume, and the momentum sink the fluid
-// receives is the drag on the particles, for both void-fraction kernels; the
+// receives is the drag impulse the particles received over the fluid step,
+// for both void-fraction kernels; the
 // drag laws have the Stokes limit; bad coupling input is refused.
 #include "../foam/demFoamTestSupport.H"
 #include "demFluidCoupling.H"
@@ -71,7 +72,11 @@ TEST(demFluidCoupling, volumeAndMomentumAreConservedByBothKernels)
             IOobject("alphac", mesh.time().timeName(), mesh), mesh,
             dimensionedScalar("one", dimless, 1), "zeroGradient"
         );
-        b.coupling->update(U, p, nu, alphac);
+        // the forces from the fluid, the DEM over one fluid step, then the
+        // exchange at the new positions
+        b.coupling->initialise(U, p, nu, alphac);
+        b.cloud->evolve();
+        b.coupling->exchange(U, alphac);
 
         const scalar Vp = b.coupling->particleVolume();
         EXPECT_NEAR(b.coupling->cellSolidVolume(), Vp, 1e-12*Vp) << model;

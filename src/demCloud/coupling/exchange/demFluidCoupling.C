@@ -9,6 +9,8 @@
 #include "fvmSup.H"
 #include "mathematicalConstants.H"
 
+#include <cmath>
+
 Foam::demFluidCoupling::couplingMode Foam::demFluidCoupling::readMode
 (
     const dictionary& cloudDict
@@ -86,7 +88,8 @@ Foam::demFluidCoupling::demFluidCoupling(const fvMesh& mesh, demCloud& cloud)
         mesh,
         dimensionedVector("zero", dimVelocity/dimTime, Zero)
     ),
-    nClipped_(0)
+    nClipped_(0),
+    dtExchange_(0)
 {
     const dictionary& d = cloud.dict().subDict("coupling");
     if (!(alphacMin_ > 0 && alphacMin_ < 1))
@@ -111,16 +114,10 @@ Foam::demFluidCoupling::demFluidCoupling(const fvMesh& mesh, demCloud& cloud)
 }
 
 
-void Foam::demFluidCoupling::update
-(
-    const volVectorField& U,
-    const volScalarField& p,
-    const volScalarField& nu,
-    volScalarField& alphac
-)
+void Foam::demFluidCoupling::locate(volScalarField& alphac)
 {
     dem::demParticles& P = cloud_.system().particles();
-    voidFraction_.update(P);
+    voidFraction_.update(P, cloud_.system().settings().periodic);
     const scalarField& V = mesh_.V();
     const scalar pi = constant::mathematical::pi;
 
@@ -159,20 +156,73 @@ void Foam::demFluidCoupling::update
     {
         alphac = alphaParticles_;
     }
+}
 
-    // Per particle: fluid velocity, drag coefficient, pressure-gradient force
-    const volVectorField gradp(fvc::grad(p));
-    const scalar dtDEM =
-        cloud_.system().timeStep()/cloud_.system().stability().nSubSteps;
+
+void Foam::demFluidCoupling::initialise
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    const volScalarField& nu,
+    volScalarField& alphac
+)
+{
+    locate(alphac);
+    setParticleForces(U, p, nu);
+}
+
+
+void Foam::demFluidCoupling::exchange
+(
+    const volVectorField& U,
+    volScalarField& alphac
+)
+{
+    locate(alphac);
+    dtExchange_ = mesh_.time().deltaTValue();
+
+    // the fluid's share of the drag with the particles' weights: the impulse
+    // received over the step (explicit) and its linearised response to U
+    dem::demParticles& P = cloud_.system().particles();
+    const scalarField& V = mesh_.V();
     Kd_ = dimensionedScalar("zero", Kd_.dimensions(), 0);
     Sd_ = dimensionedVector("zero", Sd_.dimensions(), Zero);
     for (std::size_t i = 0; i < P.size(); ++i)
     {
-        if (P.ghost[i])
+        if (P.ghost[i] || !(P.dragCoeff[i] > 0)) continue;
+        const scalar m = P.mass[i];
+        const scalar betaU = -m/dtExchange_*std::expm1(-P.dragCoeff[i]*dtExchange_/m);
+        const vector J(P.dragImpulse[i][0], P.dragImpulse[i][1], P.dragImpulse[i][2]);
+        for (label k = voidFraction_.begin(i); k < voidFraction_.end(i); ++k)
         {
-            P.dragCoeff[i] = 0;
-            continue;
+            const label c = voidFraction_.cell(k);
+            const scalar w = voidFraction_.weight(k)/(rhoFluid_*V[c]);
+            Kd_[c] += w*betaU;
+            Sd_[c] -= w*J/dtExchange_;
         }
+    }
+    forAll(Sd_, c)
+    {
+        Sd_[c] += Kd_[c]*U[c];
+    }
+}
+
+
+void Foam::demFluidCoupling::setParticleForces
+(
+    const volVectorField& U,
+    const volScalarField& p,
+    const volScalarField& nu
+)
+{
+    dem::demParticles& P = cloud_.system().particles();
+    const scalar pi = constant::mathematical::pi;
+    const volVectorField gradp(fvc::grad(p));
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        P.dragImpulse[i] = dem::vec3::Zero();
+        // ghosts get their owner's values from the processor exchange
+        if (P.ghost[i]) continue;
         vector u(Zero), gp(Zero);
         scalar a = 0, nui = 0;
         for (label k = voidFraction_.begin(i); k < voidFraction_.end(i); ++k)
@@ -186,31 +236,11 @@ void Foam::demFluidCoupling::update
         }
         const vector v(P.v[i][0], P.v[i][1], P.v[i][2]);
         const scalar d = 2*P.radius[i];
-        const scalar beta = drag_.beta(d, a, mag(u - v), rhoFluid_, nui);
-        if (beta*dtDEM > P.mass[i])
-        {
-            FatalErrorInFunction
-                << "DEM particle origId " << label(dem::origIdOf(P.id[i]))
-                << " (d = " << d << ") has a drag response time m/beta = "
-                << P.mass[i]/beta << " s shorter than the DEM step " << dtDEM
-                << " s: its drag cannot be integrated stably; reduce "
-                << "'timeStep' in demCloudProperties below " << P.mass[i]/beta
-                << exit(FatalError);
-        }
-        P.dragCoeff[i] = beta;
+        P.dragCoeff[i] = drag_.beta(d, a, mag(u - v), rhoFluid_, nui);
         P.uFluid[i] = dem::vec3(u.x(), u.y(), u.z());
         const scalar Vp = pi/6*pow3(d);
         const vector fp = pressureGradientForce_ ? -Vp*rhoFluid_*gp : vector::zero;
         P.fExt[i] = dem::vec3(fp.x(), fp.y(), fp.z());
-
-        // the fluid's share: -beta (u - v) distributed with the same weights
-        for (label k = voidFraction_.begin(i); k < voidFraction_.end(i); ++k)
-        {
-            const label c = voidFraction_.cell(k);
-            const scalar w = voidFraction_.weight(k)/(rhoFluid_*V[c]);
-            Kd_[c] += w*beta;
-            Sd_[c] += w*beta*v;
-        }
     }
 }
 
@@ -257,8 +287,8 @@ Foam::vector Foam::demFluidCoupling::particleDragTotal() const
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         if (P.ghost[i]) continue;
-        const dem::vec3 F = P.dragCoeff[i]*(P.uFluid[i] - P.v[i]);
-        f += vector(F[0], F[1], F[2]);
+        const dem::vec3& J = P.dragImpulse[i];
+        f += vector(J[0], J[1], J[2]);
     }
-    return returnReduce(f, sumOp<vector>());
+    return returnReduce(f, sumOp<vector>())/max(dtExchange_, VSMALL);
 }

@@ -27,16 +27,26 @@ Description
             particles do not act on the fluid (gas-solid)
     twoWay  the liquid fraction alphac = 1 - C from the particles enters the
             fluid equations, and the cell-summed particle drag R enters the
-            liquid momentum (Eq. 3 of the reference), semi-implicitly: the
-            coefficient sum(beta)/(rho V) on U implicit, the particle
-            velocities explicit.
+            liquid momentum (Eq. 3 of the reference), semi-implicitly.
 
-    The drag on a particle is beta (u - v) with beta from the drag model at
-    the start of the fluid step and u the fluid velocity it sees; the DEM
-    evaluates it at every DEM step with the particle's current velocity, so
-    that the particle relaxes towards u within the fluid step. A particle
-    whose response time m/beta is shorter than a DEM step is refused with a
-    clear error (that explicit relaxation would be unstable).
+    Sequence of one fluid step t^n -> t^n+1 (demPimpleFoam):
+      1. the DEM advances over the step with the drag beta (u - v) of every
+         particle (beta, u and the pressure-gradient force from the fluid at
+         t^n); the kernel integrates the drag exactly within each half kick,
+         so any response time m/beta is stable, and it accumulates the drag
+         impulse J_i each particle received;
+      2. exchange(): the particles are located at their new positions; the
+         liquid fraction at t^n+1 (twoWay) and the fluid's momentum sink per
+         unit mass  K (U - U^n) + sum_i w_ic J_i/(rho V_c dt),  K = sum_i w_ic
+         beta_i'/(rho V_c): the explicit part is the momentum the particles
+         actually received (exactly conserved once U settles), the implicit
+         part is its linearised response to a change of U with beta' = (m/dt)
+         (1 - exp(-beta dt/m)) (= beta for a heavy particle, m/dt for one
+         that follows the fluid), so that neither heavy loadings nor light
+         particles destabilise the fluid;
+      3. the fluid step;
+      4. setParticleForces(): beta, u and the pressure-gradient force for the
+         next DEM advance from the new fluid fields (same positions).
 
 SourceFiles
     demFluidCoupling.C
@@ -74,12 +84,18 @@ private:
     //- Liquid fraction from the particles (drag input in every mode)
     volScalarField alphaParticles_;
 
-    //- Fluid momentum sink of the last update: Kd U - Sd [m/s2]
+    //- Fluid momentum sink of the last exchange: Kd U - Sd [m/s2]
     volScalarField::Internal Kd_;
     volVectorField::Internal Sd_;
 
     //- Cells clipped to alphacMin so far
     label nClipped_;
+
+    //- Fluid step of the last DEM advance (0 before the first)
+    scalar dtExchange_;
+
+    //- Locate the particles and set alphaParticles_ (and alphac if twoWay)
+    void locate(volScalarField& alphac);
 
 public:
 
@@ -91,11 +107,9 @@ public:
     couplingMode mode() const { return mode_; }
     bool twoWay() const { return mode_ == couplingMode::twoWay; }
 
-    //- From the particles' current positions and the fluid's U, p, nu:
-    //  the liquid fraction (into alphac when twoWay), the drag coefficient,
-    //  fluid velocity and pressure-gradient force of every particle, and the
-    //  fluid momentum sink
-    void update
+    //- Before the first step (also after a restart): the liquid fraction of
+    //  the particles' positions and the particle forces from U, p, nu
+    void initialise
     (
         const volVectorField& U,
         const volScalarField& p,
@@ -103,13 +117,28 @@ public:
         volScalarField& alphac
     );
 
+    //- After the DEM advanced over the fluid step: the liquid fraction at
+    //  the new positions (into alphac when twoWay) and the fluid's sink from
+    //  the drag impulses; U is still the fluid velocity of the old time
+    void exchange(const volVectorField& U, volScalarField& alphac);
+
+    //- After the fluid step: drag coefficient, fluid velocity and pressure-
+    //  gradient force of every particle for the next DEM advance; resets
+    //  the particles' drag impulses
+    void setParticleForces
+    (
+        const volVectorField& U,
+        const volScalarField& p,
+        const volScalarField& nu
+    );
+
     //- The sink Kd U - Sd to add to the U equation (twoWay)
     tmp<fvVectorMatrix> momentumSink(volVectorField& U) const;
 
-    //- Totals of the last update (conservation checks): solid volume of the
-    //  cells, sum of the particle volumes, fluid sink (Kd u - Sd) rho V
-    //  summed over cells with the given U, and the drag on the particles
-    //  beta (u_i - v_i) summed
+    //- Totals (conservation checks): solid volume of the cells, sum of the
+    //  particle volumes, fluid sink (Kd U - Sd) rho V summed over the cells
+    //  for the given U, and the mean drag on the particles over the last
+    //  DEM advance, sum_i J_i/dt
     scalar cellSolidVolume() const;
     scalar particleVolume() const;
     vector fluidSinkTotal(const volVectorField& U) const;

@@ -27,8 +27,20 @@ Foam::demVoidFraction::demVoidFraction(const fvMesh& mesh, const word& name)
 }
 
 
-void Foam::demVoidFraction::update(const dem::demParticles& P)
+void Foam::demVoidFraction::update
+(
+    const dem::demParticles& P,
+    const dem::demPeriodicBox& periodic
+)
 {
+    // positions wrapped into the periodic box: the kernel wraps only at its
+    // list rebuilds, and a sample point beyond a periodic end lies in the
+    // cells at the other end
+    auto located = [&](dem::vec3 y)
+    {
+        periodic.wrap(y);
+        return point(y[0], y[1], y[2]);
+    };
     static const scalar s = 0.75/std::sqrt(3.0);
     static const vector offsets[15] =
     {
@@ -47,7 +59,7 @@ void Foam::demVoidFraction::update(const dem::demParticles& P)
     {
         if (!P.ghost[i])
         {
-            const point x(P.x[i][0], P.x[i][1], P.x[i][2]);
+            const point x = located(P.x[i]);
             const label c0 = mesh_.findCell(x, polyMesh::CELL_TETS);
             if (c0 < 0)
             {
@@ -67,7 +79,8 @@ void Foam::demVoidFraction::update(const dem::demParticles& P)
                 const label first = cell_.size();
                 for (const vector& o : offsets)
                 {
-                    const point xs = x + P.radius[i]*o;
+                    const point xs =
+                        located(P.x[i] + P.radius[i]*dem::vec3(o.x(), o.y(), o.z()));
                     label c = o == vector::zero ? c0 : mesh_.findCell(xs, polyMesh::CELL_TETS);
                     if (c < 0) c = c0;
                     // merge repeated cells of this particle

@@ -27,6 +27,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "DynamicList.H"
 #include "demParticles.H"
+#include "demNeighbourSearch.H"
 
 namespace Foam
 {
@@ -54,9 +55,10 @@ public:
 
     static wordList names();
 
-    //- Locate every real particle (ghosts get no entries); FatalError for a
-    //  particle whose centre is outside this processor's cells
-    void update(const dem::demParticles& P);
+    //- Locate every real particle (ghosts get no entries), positions wrapped
+    //  into the periodic box; FatalError for a particle whose centre is
+    //  outside this processor's cells
+    void update(const dem::demParticles& P, const dem::demPeriodicBox& periodic);
 
     label begin(label i) const { return start_[i]; }
     label end(label i) const { return start_[i + 1]; }

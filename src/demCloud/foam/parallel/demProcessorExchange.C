@@ -62,23 +62,35 @@ public:
 };
 
 
-//- The full state of a particle that crosses a processor boundary
+//- The full state of a particle that crosses a processor boundary,
+//  including what the fluid coupling set for the current fluid step (a
+//  particle that migrates within the step keeps its drag and forces)
 struct particleState
 {
     dem::particleId id;
     std::int32_t species;
     double radius;
-    dem::vec3 x, v, omega, f, torque;
+    double dragCoeff;
+    dem::vec3 x, v, omega, f, torque, fExt, tExt, uFluid, dragImpulse;
 
     static particleState of(const dem::demParticles& P, std::size_t i)
     {
-        return {P.id[i], P.species[i], P.radius[i], P.x[i], P.v[i], P.omega[i], P.f[i], P.torque[i]};
+        return
+        {
+            P.id[i], P.species[i], P.radius[i], P.dragCoeff[i],
+            P.x[i], P.v[i], P.omega[i], P.f[i], P.torque[i],
+            P.fExt[i], P.tExt[i], P.uFluid[i], P.dragImpulse[i]
+        };
     }
 
     void put(byteBuffer& b) const
     {
-        b.put(id); b.put(species); b.put(radius);
-        for (const dem::vec3* v : {&x, &this->v, &omega, &f, &torque})
+        b.put(id); b.put(species); b.put(radius); b.put(dragCoeff);
+        for
+        (
+            const dem::vec3* v
+          : {&x, &this->v, &omega, &f, &torque, &fExt, &tExt, &uFluid, &dragImpulse}
+        )
         {
             b.put((*v)[0]); b.put((*v)[1]); b.put((*v)[2]);
         }
@@ -90,7 +102,12 @@ struct particleState
         s.id = b.get<dem::particleId>();
         s.species = b.get<std::int32_t>();
         s.radius = b.get<double>();
-        for (dem::vec3* v : {&s.x, &s.v, &s.omega, &s.f, &s.torque})
+        s.dragCoeff = b.get<double>();
+        for
+        (
+            dem::vec3* v
+          : {&s.x, &s.v, &s.omega, &s.f, &s.torque, &s.fExt, &s.tExt, &s.uFluid, &s.dragImpulse}
+        )
         {
             for (int k = 0; k < 3; ++k) (*v)[k] = b.get<double>();
         }
@@ -105,6 +122,11 @@ struct particleState
         dem::demParticles& P = s.particles();
         P.f[i] = f;
         P.torque[i] = torque;
+        P.fExt[i] = fExt;
+        P.tExt[i] = tExt;
+        P.dragCoeff[i] = dragCoeff;
+        P.uFluid[i] = uFluid;
+        P.dragImpulse[i] = dragImpulse;
         return i;
     }
 };
@@ -448,9 +470,11 @@ void Foam::demProcessorExchange::transferState
 ) const
 {
     // Between rebuilds the routing is fixed and both sides know the counts:
-    // direct non-blocking messages of 15 doubles per particle (x, v, omega,
-    // f, torque), only between neighbours that have something to exchange
-    constexpr int nd = 15;
+    // direct non-blocking messages of 19 doubles per particle (x, v, omega,
+    // f, torque, and the drag beta and uFluid that a ghost's predicted
+    // velocity needs), only between neighbours that have something to
+    // exchange
+    constexpr int nd = 19;
     dem::demParticles& P = s.particles();
     const label nNbr = neighbours_.size();
     std::vector<std::vector<double>> out(nNbr), in(nNbr);
@@ -475,10 +499,11 @@ void Foam::demProcessorExchange::transferState
         b.reserve(nd*send[n].size());
         for (const label i : send[n])
         {
-            for (const dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i]})
+            for (const dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i], &P.uFluid[i]})
             {
                 b.push_back((*v)[0]); b.push_back((*v)[1]); b.push_back((*v)[2]);
             }
+            b.push_back(P.dragCoeff[i]);
         }
         UOPstream::write
         (
@@ -496,11 +521,12 @@ void Foam::demProcessorExchange::transferState
         {
             if (i >= 0)
             {
-                for (dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i]})
+                for (dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i], &P.uFluid[i]})
                 {
                     (*v)[0] = d[0]; (*v)[1] = d[1]; (*v)[2] = d[2];
                     d += 3;
                 }
+                P.dragCoeff[i] = *d++;
             }
             else
             {

@@ -25,6 +25,7 @@ std::size_t Foam::dem::demParticles::add
     tExt.push_back(vec3::Zero());
     dragCoeff.push_back(0);
     uFluid.push_back(vec3::Zero());
+    dragImpulse.push_back(vec3::Zero());
     radius.push_back(r);
     mass.push_back(m);
     inertia.push_back(0.4*m*r*r);
@@ -56,7 +57,7 @@ void Foam::dem::demParticles::remove(std::size_t i)
 {
     moveLast(x, i); moveLast(v, i); moveLast(omega, i); moveLast(f, i);
     moveLast(torque, i); moveLast(fExt, i); moveLast(tExt, i);
-    moveLast(dragCoeff, i); moveLast(uFluid, i);
+    moveLast(dragCoeff, i); moveLast(uFluid, i); moveLast(dragImpulse, i);
     moveLast(radius, i); moveLast(mass, i); moveLast(inertia, i);
     moveLast(species, i); moveLast(id, i); moveLast(ghost, i);
 }
@@ -73,14 +74,14 @@ void Foam::dem::demParticles::reorder(const std::vector<std::size_t>& perm)
 {
     permute(x, perm); permute(v, perm); permute(omega, perm); permute(f, perm);
     permute(torque, perm); permute(fExt, perm); permute(tExt, perm);
-    permute(dragCoeff, perm); permute(uFluid, perm);
+    permute(dragCoeff, perm); permute(uFluid, perm); permute(dragImpulse, perm);
     permute(radius, perm); permute(mass, perm); permute(inertia, perm);
     permute(species, perm); permute(id, perm); permute(ghost, perm);
 }
 
 std::size_t Foam::dem::demParticles::memoryBytes() const
 {
-    return 8*x.capacity()*sizeof(vec3)
+    return 9*x.capacity()*sizeof(vec3)
         + 4*radius.capacity()*sizeof(double)
         + species.capacity()*sizeof(int)
         + id.capacity()*sizeof(particleId)
@@ -90,6 +91,6 @@ std::size_t Foam::dem::demParticles::memoryBytes() const
 void Foam::dem::demParticles::clear()
 {
     x.clear(); v.clear(); omega.clear(); f.clear(); torque.clear();
-    fExt.clear(); tExt.clear(); dragCoeff.clear(); uFluid.clear(); radius.clear(); mass.clear(); inertia.clear();
+    fExt.clear(); tExt.clear(); dragCoeff.clear(); uFluid.clear(); dragImpulse.clear(); radius.clear(); mass.clear(); inertia.clear();
     species.clear(); id.clear(); ghost.clear();
 }

@@ -5,12 +5,14 @@
 Description
     Structure-of-arrays particle storage. Ghosts (ghost[i] != 0) are read-only
     halo copies: they take part in contacts but are not integrated.
-    dragCoeff/uFluid: the fluid drag F = beta (uFluid - v), evaluated at every
-    DEM step with the particle's current (predicted) velocity, so that a
-    particle relaxes towards the fluid velocity over many DEM steps of one
-    fluid step instead of taking a force frozen at its start.
-    fExt/tExt are the per-particle hooks for the fluid coupling (drag, lift,
-    pressure gradient...): they are added to the contact forces each step and
+    dragCoeff/uFluid: the fluid drag F = beta (uFluid - v). It is not part of
+    f: each half kick integrates it exactly for the frozen f and uFluid
+    (exponential relaxation towards uFluid + f/beta), so that a particle whose
+    response time m/beta is far below the DEM step stays stable and relaxes
+    within one fluid step. dragImpulse accumulates the impulse the drag gave
+    the particle since the caller last reset it (the fluid's share).
+    fExt/tExt are the per-particle hooks for the fluid coupling (pressure
+    gradient, lift...): they are added to the contact forces each step and
     kept until the caller changes them.
 \*---------------------------------------------------------------------------*/
 #ifndef demParticles_H
@@ -31,12 +33,13 @@ public:
     std::vector<vec3> x;        //!< position
     std::vector<vec3> v;        //!< velocity
     std::vector<vec3> omega;    //!< angular velocity
-    std::vector<vec3> f;        //!< total force of the last evaluation
+    std::vector<vec3> f;        //!< force of the last evaluation, without the drag
     std::vector<vec3> torque;   //!< total torque of the last evaluation
     std::vector<vec3> fExt;     //!< external force hook (fluid coupling)
     std::vector<vec3> tExt;     //!< external torque hook
     std::vector<double> dragCoeff;  //!< fluid drag beta [kg/s]: F = beta (uFluid - v)
     std::vector<vec3> uFluid;       //!< fluid velocity seen by the particle
+    std::vector<vec3> dragImpulse;  //!< drag impulse since the last reset [N s]
     std::vector<double> radius;
     std::vector<double> mass;
     std::vector<double> inertia;  //!< 2/5 m r^2

@@ -629,8 +629,8 @@ void Foam::dem::demSystem::computeForces(double dtHist)
     {
         const double r = P.radius[i];
         const double mB = P.mass[i] - rhoF*(4.0/3.0)*pi*r*r*r;  // buoyancy hook
-        // fluid drag on the predicted end-of-step velocity (zero without fluid)
-        P.f[i] = mB*g + P.fExt[i] + P.dragCoeff[i]*(P.uFluid[i] - vEnd_[i]);
+        // the fluid drag is not in f: the kicks integrate it (driftKick)
+        P.f[i] = mB*g + P.fExt[i];
         P.torque[i] = P.tExt[i];
     }
     // predicted end-of-step velocities (set by substep; mid-step = end here
@@ -757,6 +757,32 @@ void Foam::dem::demSystem::setTimeStep(double dt)
     dtSub_ = dt/report_.nSubSteps;
 }
 
+namespace
+{
+
+// The velocity change of a half kick of length h for a particle with the
+// force f (frozen) and the drag beta (u - v): k (f + beta (u - v)) with
+// k = (1 - exp(-beta h/m))/beta, the exact solution of m dv/dt = f + beta
+// (u - v). Stable and monotone for any beta h/m (a stiff particle reaches
+// u + f/beta within the kick); k = h/m without drag, which keeps the plain
+// velocity Verlet bit for bit.
+inline double kickFactor(double h, double m, double beta)
+{
+    return beta > 0 ? -std::expm1(-beta*h/m)/beta : h/m;
+}
+
+inline Foam::dem::vec3 kick
+(
+    const Foam::dem::demParticles& P, std::size_t i, double h
+)
+{
+    const double beta = P.dragCoeff[i];
+    const double k = kickFactor(h, P.mass[i], beta);
+    return beta > 0 ? Foam::dem::vec3(k*(P.f[i] + beta*(P.uFluid[i] - P.v[i]))) : Foam::dem::vec3(k*P.f[i]);
+}
+
+} // namespace
+
 void Foam::dem::demSystem::substep()
 {
     demParticles& P = particles_;
@@ -777,11 +803,21 @@ void Foam::dem::demSystem::substep()
             wEnd_[i] = P.omega[i];
             continue;
         }
-        const vec3 dv = (h/P.mass[i])*P.f[i];
+        const vec3 dv = kick(P, i, h);
         const vec3 dw = (h/P.inertia[i])*P.torque[i];
         P.v[i] += dv;
         P.omega[i] += dw;
-        vEnd_[i] = P.v[i] + dv;
+        if (P.dragCoeff[i] > 0)
+        {
+            // the drag's share of the kick; the prediction from the
+            // half-kicked velocity (a stiff particle does not overshoot)
+            P.dragImpulse[i] += P.mass[i]*dv - h*P.f[i];
+            vEnd_[i] = P.v[i] + kick(P, i, h);
+        }
+        else
+        {
+            vEnd_[i] = P.v[i] + dv;
+        }
         wEnd_[i] = P.omega[i] + dw;
         const vec3 dx = dt*P.v[i];
         const double r = P.radius[i];
@@ -829,7 +865,7 @@ void Foam::dem::demSystem::substep()
         // the same expression as on the owner gives bit-identical dashpots
         for (std::size_t i = 0; i < M; ++i)
         {
-            vEnd_[i] = P.v[i] + (h/P.mass[i])*P.f[i];
+            vEnd_[i] = P.v[i] + kick(P, i, h);
             wEnd_[i] = P.omega[i] + (h/P.inertia[i])*P.torque[i];
         }
     }
@@ -839,7 +875,12 @@ void Foam::dem::demSystem::substep()
     for (std::size_t i = 0; i < Nend; ++i)
     {
         if (P.ghost[i]) continue;
-        P.v[i] += (h/P.mass[i])*P.f[i];
+        const vec3 dv = kick(P, i, h);
+        if (P.dragCoeff[i] > 0)
+        {
+            P.dragImpulse[i] += P.mass[i]*dv - h*P.f[i];
+        }
+        P.v[i] += dv;
         P.omega[i] += (h/P.inertia[i])*P.torque[i];
         if (settings_.checkFinite)
         {
