@@ -51,6 +51,11 @@ def read_cloud_field(path):
         m = re.match(r"(\d+)\s*\{\s*(" + _NUM + r")\s*\}", text)
         if m:
             return np.full(int(m.group(1)), float(m.group(2)))
+        # a uniform vector list, n{(x y z)}
+        m = re.match(r"(\d+)\s*\{\s*\(([^)]*)\)\s*\}", text)
+        if m:
+            vals = np.array(re.findall(_NUM, m.group(2)), dtype=float)
+            return np.tile(vals, (int(m.group(1)), 1))
         raise ValueError(path + ": not an IOField list")
     n = int(m.group(1))
     arr = _parse_list(m.group(2), n) if n else np.zeros((0, 1))

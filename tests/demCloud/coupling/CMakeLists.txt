@@ -7,3 +7,20 @@ foreach(model SchillerNaumann DiFelice)
         PROPERTIES LABELS case TIMEOUT 600)
 endforeach()
 dem_add_gtest(demCouplingTests LABELS case)
+
+# Stiff and extreme coupling cases: each must stay bounded or be refused with its
+# message (stability/couplingStability.py; the table of docs/stability.md)
+execute_process(
+    COMMAND "$ENV{DEM_PYTHON}" "${dir}/stability/couplingStability.py" --list
+    OUTPUT_VARIABLE scenarios RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "couplingStability.py --list failed (${rc})")
+endif()
+string(REPLACE "\n" ";" scenarios "${scenarios}")
+foreach(s IN LISTS scenarios)
+    if(s)
+        add_test(NAME demFluidCoupling.stability.${s}
+            COMMAND "$ENV{DEM_PYTHON}" "${dir}/stability/couplingStability.py" ${s})
+        set_tests_properties(demFluidCoupling.stability.${s} PROPERTIES LABELS case TIMEOUT 300)
+    endif()
+endforeach()

@@ -1,7 +1,7 @@
 // The fluid-particle exchange conserves what it exchanges: the solid volume
 // the cells receive is the particles' volume, and the momentum sink the fluid
 // receives is the drag impulse the particles received over the fluid step,
-// for both void-fraction kernels; the
+// for the three void-fraction kernels; the
 // drag laws have the Stokes limit; bad coupling input is refused.
 #include "../foam/demFoamTestSupport.H"
 #include "demFluidCoupling.H"
@@ -42,12 +42,12 @@ coupledBox makeCoupledBox(const std::string& couplingEntries)
 
 TEST(demFluidCoupling, volumeAndMomentumAreConservedByBothKernels)
 {
-    for (const char* model : {"centre", "divided"})
+    for (const char* model : {"centre", "divided", "gaussian"})
     {
         coupledBox b = makeCoupledBox
         (
             std::string("mode twoWay; drag DiFelice; voidFraction ") + model
-          + "; alphacMin 0.05; rhoFluid 1000;"
+          + "; kernelRadius 0.02; alphacMin 0.05; rhoFluid 1000;"
         );
         const fvMesh& mesh = b.c->mesh();
         volVectorField U
@@ -116,6 +116,10 @@ TEST(demFluidCoupling, badCouplingInputIsRefused)
                 "SchillerNaumann"},
         badCase{"mode twoWay; drag DiFelice; voidFraction smooth; alphacMin 0.3; rhoFluid 1000;",
                 "divided"},
+        badCase{"mode twoWay; drag DiFelice; voidFraction gaussian; alphacMin 0.3; rhoFluid 1000;",
+                "kernelRadius"},
+        badCase{"mode twoWay; drag DiFelice; voidFraction gaussian; kernelRadius -1; alphacMin 0.3; rhoFluid 1000;",
+                "kernelRadius"},
         badCase{"mode twoWay; drag DiFelice; voidFraction centre; alphacMin 1.5; rhoFluid 1000;",
                 "Keyword 'alphacMin' = 1.5 is out of range: allowed range (0, 1)"},
         badCase{"mode twoWay; drag DiFelice; voidFraction centre; alphacMin 0.3; rhoFluid 998;",

@@ -61,7 +61,10 @@ Foam::demFluidCoupling::demFluidCoupling(const fvMesh& mesh, demCloud& cloud)
     voidFraction_
     (
         mesh,
-        checkedName(cloud.dict().subDict("coupling"), "voidFraction", demVoidFraction::names())
+        checkedName(cloud.dict().subDict("coupling"), "voidFraction", demVoidFraction::names()),
+        cloud.dict().subDict("coupling").get<word>("voidFraction") == "gaussian"
+      ? readPositiveScalar(cloud.dict().subDict("coupling"), "kernelRadius")
+      : 0
     ),
     alphacMin_(cloud.dict().subDict("coupling").get<scalar>("alphacMin")),
     pressureGradientForce_
@@ -123,9 +126,31 @@ void Foam::demFluidCoupling::locate(volScalarField& alphac)
 
     // Solid volume per cell -> liquid fraction, clipped
     scalarField solid(mesh_.nCells(), Zero);
+    const bool cellKernel = voidFraction_.kernel() != demVoidFraction::model::gaussian;
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         const scalar Vp = 4.0/3.0*pi*pow3(P.radius[i]);
+        if (twoWay() && cellKernel && voidFraction_.end(i) > voidFraction_.begin(i))
+        {
+            // a cell smaller than the particle: the cell kernels would make
+            // the liquid fraction jump between 1 and alphacMin as the
+            // particle moves, and continuity turns that into spurious flow
+            const label c = voidFraction_.cell(voidFraction_.begin(i));
+            if (V[c] < Vp)
+            {
+                FatalIOErrorInFunction(cloud_.dict().subDict("coupling"))
+                    << "DEM particle origId " << label(dem::origIdOf(P.id[i]))
+                    << " (d = " << 2*P.radius[i] << " m, volume " << Vp
+                    << " m3) is in cell " << c << " of volume " << V[c]
+                    << " m3, smaller than the particle: 'voidFraction "
+                    << cloud_.dict().subDict("coupling").get<word>("voidFraction")
+                    << "' needs cells larger than the particles (allowed: "
+                    << "cell volume >= particle volume); use 'voidFraction "
+                    << "gaussian' with 'kernelRadius' of about "
+                    << 3*P.radius[i] << " m or more, or a coarser mesh"
+                    << exit(FatalIOError);
+            }
+        }
         for (label k = voidFraction_.begin(i); k < voidFraction_.end(i); ++k)
         {
             solid[voidFraction_.cell(k)] += voidFraction_.weight(k)*Vp;

@@ -15,7 +15,8 @@ Description
     {
         mode            twoWay;     // none | oneWay | twoWay
         drag            DiFelice;   // SchillerNaumann | DiFelice | Gidaspow
-        voidFraction    divided;    // centre | divided
+        voidFraction    divided;    // centre | divided | gaussian
+        kernelRadius    0.006;      // [m] > 0, gaussian only
         alphacMin       0.3;        // liquid fraction clipped to (0, 1)
         pressureGradientForce yes;  // -V_p rho grad(p) on the particles
         rhoFluid        1000;       // [kg/m3], = fluidDensity (buoyancy)

@@ -5,24 +5,75 @@
 
 #include "demVoidFraction.H"
 
+#include <cmath>
+
 Foam::wordList Foam::demVoidFraction::names()
 {
-    return wordList({"centre", "divided"});
+    return wordList({"centre", "divided", "gaussian"});
 }
 
 
-Foam::demVoidFraction::demVoidFraction(const fvMesh& mesh, const word& name)
+Foam::demVoidFraction::demVoidFraction
+(
+    const fvMesh& mesh,
+    const word& name,
+    const scalar kernelRadius
+)
 :
     mesh_(mesh),
-    model_(model::centre)
+    model_(model::centre),
+    kernelRadius_(kernelRadius)
 {
     if (name == "centre") model_ = model::centre;
     else if (name == "divided") model_ = model::divided;
+    else if (name == "gaussian") model_ = model::gaussian;
     else
     {
         FatalErrorInFunction
             << "Unknown void fraction model " << name << "; allowed: "
             << names() << exit(FatalError);
+    }
+    if (model_ == model::gaussian && !(kernelRadius_ > 0))
+    {
+        FatalErrorInFunction
+            << "The gaussian void fraction needs kernelRadius > 0, got "
+            << kernelRadius_ << exit(FatalError);
+    }
+}
+
+
+void Foam::demVoidFraction::addGaussian(const point& x, const label c0)
+{
+    // the cells around c0 whose centres lie within the kernel radius,
+    // reached through face neighbours; weights V_c exp(-4.5 r^2/R^2)
+    // (sigma = R/3), normalised to 1
+    const scalar R2 = sqr(kernelRadius_);
+    const vectorField& C = mesh_.cellCentres();
+    const scalarField& V = mesh_.cellVolumes();
+    const labelListList& nbrs = mesh_.cellCells();
+    const label first = cell_.size();
+    visited_.clear();
+    front_.clear();
+    front_.append(c0);
+    visited_.insert(c0);
+    scalar sum = 0;
+    for (label k = 0; k < front_.size(); ++k)
+    {
+        const label c = front_[k];
+        const scalar r2 = magSqr(C[c] - x);
+        if (c != c0 && r2 > R2) continue;   // outside: not taken, not expanded
+        const scalar w = V[c]*std::exp(-4.5*r2/R2);
+        cell_.append(c);
+        weight_.append(w);
+        sum += w;
+        for (const label n : nbrs[c])
+        {
+            if (visited_.insert(n)) front_.append(n);
+        }
+    }
+    for (label k = first; k < cell_.size(); ++k)
+    {
+        weight_[k] /= sum;
     }
 }
 
@@ -73,6 +124,10 @@ void Foam::demVoidFraction::update
             {
                 cell_.append(c0);
                 weight_.append(1);
+            }
+            else if (model_ == model::gaussian)
+            {
+                addGaussian(x, c0);
             }
             else
             {

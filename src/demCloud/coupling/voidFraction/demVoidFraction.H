@@ -16,6 +16,16 @@ Description
              when a cell is not much larger than a particle. A sample point
              outside this processor's cells counts for the centre's cell
              (volume stays conserved; the smoothing is one-sided there).
+    gaussian every cell whose centre lies within kernelRadius R of the
+             particle centre (reached through face neighbours on this
+             processor), weight V_c exp(-4.5 r^2/R^2) normalised: for cells
+             as small as or smaller than the particles, where the other two
+             put a particle's volume into too few cells (the liquid fraction
+             then jumps between 1 and its minimum as particles move, and the
+             continuity equation turns those jumps into spurious liquid
+             velocities). R of about 2-3 particle diameters is typical;
+             processor and cyclic boundaries cut the kernel (one-sided,
+             conserved).
 
 SourceFiles
     demVoidFraction.C
@@ -26,6 +36,7 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "DynamicList.H"
+#include "HashSet.H"
 #include "demParticles.H"
 #include "demNeighbourSearch.H"
 
@@ -36,7 +47,7 @@ class demVoidFraction
 {
 public:
 
-    enum class model { centre, divided };
+    enum class model { centre, divided, gaussian };
 
 private:
 
@@ -49,9 +60,20 @@ private:
     DynamicList<label> cell_;
     DynamicList<scalar> weight_;
 
+    //- Gaussian kernel radius [m] (gaussian only)
+    scalar kernelRadius_;
+
+    //- Work lists of the gaussian search
+    DynamicList<label> front_;
+    labelHashSet visited_;
+
+    //- Append the gaussian entries of a particle at x in cell c0
+    void addGaussian(const point& x, label c0);
+
 public:
 
-    demVoidFraction(const fvMesh& mesh, const word& modelName);
+    //- kernelRadius: used (and required > 0) by gaussian only
+    demVoidFraction(const fvMesh& mesh, const word& modelName, scalar kernelRadius = 0);
 
     static wordList names();
 
@@ -59,6 +81,8 @@ public:
     //  into the periodic box; FatalError for a particle whose centre is
     //  outside this processor's cells
     void update(const dem::demParticles& P, const dem::demPeriodicBox& periodic);
+
+    model kernel() const { return model_; }
 
     label begin(label i) const { return start_[i]; }
     label end(label i) const { return start_[i + 1]; }

@@ -9,6 +9,7 @@
 #include "uniformDimensionedFields.H"
 #include "Time.H"
 
+#include <cmath>
 #include <sstream>
 
 namespace
@@ -177,6 +178,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     species_(readDemSpeciesList(dict_)),
     system_(),
     timeStep_(readPositiveScalar(dict_, "timeStep")),
+    fluidStepMultiple_(dict_.getOrDefault<bool>("fluidStepMultiple", false)),
     snapshots_(),
     snapshotInterval_(0),
     nextSnapshot_(GREAT),
@@ -312,6 +314,20 @@ void Foam::demCloud::evolve()
 {
     const scalar deltaT = mesh_.time().deltaTValue();
     const scalar t0 = clock_.elapsedTime();
+    if (fluidStepMultiple_)
+    {
+        const scalar ratio = deltaT/timeStep_;
+        if (ratio < 1 - 1e-9 || mag(ratio - std::round(ratio)) > 1e-9*ratio)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "The fluid step deltaT = " << deltaT << " s (system/"
+                << "controlDict, at time " << mesh_.time().timeName() << ") is "
+                << ratio << " times keyword 'timeStep' = " << timeStep_
+                << " s: with 'fluidStepMultiple yes' it must be a whole "
+                << "multiple of it (allowed: deltaT = n timeStep, n = 1, 2, "
+                << "...; or set 'fluidStepMultiple no')" << exit(FatalIOError);
+        }
+    }
     // walls start moving at the first step that begins at or after their start
     applyDemWallMotions
     (
@@ -404,7 +420,7 @@ void Foam::demCloud::write()
     reduce(ke, sumOp<scalar>());
     const scalar perSecond =
         simulatedSinceStart_ > 0 ? wallTime_/simulatedSinceStart_ : 0;
-    const scalar left = perSecond*(time.endTime().value() - time.value());
+    const scalar left = perSecond*max(time.endTime().value() - time.value(), scalar(0));
 
     Info<< "demCloud " << cloudName_ << ": time " << time.timeName()
         << ", steps " << system_->stepIndex()

@@ -20,6 +20,10 @@ Description
     timeStep        1e-5;                 // DEM step [s]
     timeStepRatio   10;                   // require timeStep <= t_c/ratio
     autoSubStep     no;                   // yes: sub-step instead of refusing
+    fluidStepMultiple no;                 // yes: the fluid step (controlDict
+                                          // deltaT) must be a whole number
+                                          // of timeSteps; no: the DEM step is
+                                          // deltaT/ceil(deltaT/timeStep)
     skinFactor      0.1;                  // Verlet skin / largest diameter
     characteristicVelocity 1;             // [m/s] for kn from E and Hertz t_c
     fluidDensity    0;                    // [kg/m3] buoyancy (0: none)
@@ -80,6 +84,9 @@ class demCloud
         std::vector<dem::speciesParams> species_;
         std::unique_ptr<dem::demSystem> system_;
         scalar timeStep_;
+
+        //- The fluid step must be a whole number of DEM steps
+        bool fluidStepMultiple_;
 
         //- Wall motions with their start times
         List<demScheduledMotion> wallMotions_;
