@@ -10,7 +10,8 @@ message that names the file and keyword.
 
     couplingStability.py <scenario>      run one, exit 0 when it behaves as expected
     couplingStability.py --all [--markdown FILE]
-                                         run all; write the table of docs/stability.md
+                                         run all; write the table into FILE between its
+                                         couplingStability markers (docs/stability.md)
     couplingStability.py --list
 """
 import math
@@ -122,7 +123,9 @@ def scenarios():
     s = [
         Scenario("reference", "0.5 mm, s.g. 2 in water (response time 14 ms)"),
         Scenario("stiffResponse", "viscous liquid (nu 1e-2): response time 2.8e-6 s, 360x "
-                 "below the 1 ms fluid step and below the DEM step", nu=1e-2),
+                 "below the 1 ms fluid step (8 DEM steps)", nu=1e-2),
+        Scenario("stiffResponseBelowDemStep", "nu 1: response time 2.8e-8 s, 36,000x below "
+                 "the fluid step and 13x below the DEM step", nu=1.0),
         Scenario("denseStiffSuspension", "1,000 particles of 1 mm (7 % solids) in the viscous "
                  "liquid: response time 1.1e-5 s, 90x below the fluid step", d=1e-3, n=1000,
                  nu=1e-2),
@@ -143,8 +146,8 @@ def scenarios():
                  d=3e-3, n=10, box=(10, 20, 10), cells=(20, 40, 20),
                  region=((0.001, 0.002, 0.001), (0.009, 0.018, 0.009)), alpha_min=0.05,
                  expect_error=r"needs cells larger than the particles"),
-        Scenario("largeCouplingRatio", "a 10 ms fluid step over 1e-5 s DEM steps (1000 DEM "
-                 "steps per fluid step)", dt_fluid=1e-2, dem_dt=1e-5, end=0.1),
+        Scenario("largeCouplingRatio", "a 10 ms fluid step over DEM steps of 3.7e-7 s",
+                 dt_fluid=1e-2, dem_dt=1e-5, end=0.1),
         Scenario("refusedFluidStepNotMultiple", "fluidStepMultiple yes with deltaT 1e-3 s "
                  "and timeStep 3e-5 s", dem_dt=3e-5, extra={"fluidStepMultiple": "yes"},
                  expect_error=r"must be a whole multiple"),
@@ -244,13 +247,20 @@ def main(argv):
         ratio = sc.response_time() / sc.dt_fluid
         print(f"{name}: {'PASS' if ok else 'FAIL'} ({wall:.1f} s): {text}")
         rows.append(f"| `{name}` | {sc.what} | {sc.rho_p / sc.rho_f:g} | {ratio:.2g} | "
-                    f"{sc.dem_per_fluid:.0f} | {text} | {wall:.1f} | "
+                    f"{'—' if math.isnan(sc.dem_per_fluid) else f'{sc.dem_per_fluid:.0f}'} | {text} | {wall:.1f} | "
                     f"{'as expected' if ok else '**FAIL**'} |")
     if md:
+        table = ("| scenario | what | rho_p/rho_f | m/beta / fluid step | DEM steps per fluid "
+                 "step | outcome | wall time [s] | check |\n|---|---|---|---|---|---|---|---|\n"
+                 + "\n".join(rows) + "\n")
+        # into an existing page between its markers, else a page of its own
+        begin, end = "<!-- couplingStability:begin -->\n", "<!-- couplingStability:end -->"
+        text = open(md).read() if os.path.exists(md) else begin + end + "\n"
+        i, j = text.find(begin), text.find(end)
+        if i < 0 or j < i:
+            raise SystemExit(md + ": no couplingStability markers")
         with open(md, "w") as f:
-            f.write("| scenario | what | rho_p/rho_f | m/beta / fluid step | DEM steps per fluid "
-                    "DEM step | outcome | wall time [s] | check |\n|---|---|---|---|---|---|---|---|\n")
-            f.write("\n".join(rows) + "\n")
+            f.write(text[:i + len(begin)] + table + text[j:])
     print(f"{len(names) - nfail} passed, {nfail} failed")
     return 1 if nfail else 0
 
