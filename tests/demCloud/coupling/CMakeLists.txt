@@ -24,3 +24,14 @@ foreach(s IN LISTS scenarios)
         set_tests_properties(demFluidCoupling.stability.${s} PROPERTIES LABELS case TIMEOUT 300)
     endif()
 endforeach()
+
+# Two-way coupled runs, serial against decomposed (particles migrating within fluid steps,
+# kernels cut by processor boundaries and completed through the ghosts)
+foreach(variant "2;divided" "4;divided" "2;gaussian" "2;centre")
+    list(GET variant 0 np)
+    list(GET variant 1 kernel)
+    add_test(NAME demFluidCoupling.decomposedEqualsSerial.${kernel}.np${np}
+        COMMAND bash "${dir}/coupledParallel.sh" ${np} ${kernel})
+    set_tests_properties(demFluidCoupling.decomposedEqualsSerial.${kernel}.np${np}
+        PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
+endforeach()

@@ -109,6 +109,21 @@ Foam::demFluidCoupling::demFluidCoupling(const fvMesh& mesh, demCloud& cloud)
             << "particles) differs from coupling/rhoFluid = " << rhoFluid_
             << "; allowed: the same value" << exit(FatalIOError);
     }
+    if
+    (
+        cloud.exchange()
+     && voidFraction_.kernel() == demVoidFraction::model::gaussian
+     && d.get<scalar>("kernelRadius") > cloud.exchange()->haloWidth()
+    )
+    {
+        WarningInFunction
+            << "coupling/kernelRadius " << d.get<scalar>("kernelRadius")
+            << " m is wider than the halo (haloWidth "
+            << cloud.exchange()->haloWidth() << " m): kernels are cut at "
+            << "processor boundaries (still conservative, but the decomposed "
+            << "run differs from the serial one); set haloWidth >= "
+            << "kernelRadius in " << cloud.dict().name() << endl;
+    }
     Info<< "demFluidCoupling: mode "
         << (mode_ == couplingMode::twoWay ? "twoWay" : mode_ == couplingMode::oneWay ? "oneWay" : "none")
         << ", drag " << d.get<word>("drag") << ", void fraction "
@@ -212,9 +227,11 @@ void Foam::demFluidCoupling::exchange
     const scalarField& V = mesh_.V();
     Kd_ = dimensionedScalar("zero", Kd_.dimensions(), 0);
     Sd_ = dimensionedVector("zero", Sd_.dimensions(), Zero);
+    // ghosts too: their entries are the part of a kernel on this side of a
+    // processor boundary (their drag and impulse came with the halo build)
     for (std::size_t i = 0; i < P.size(); ++i)
     {
-        if (P.ghost[i] || !(P.dragCoeff[i] > 0)) continue;
+        if (!(P.dragCoeff[i] > 0)) continue;
         const scalar m = P.mass[i];
         const scalar betaU = -m/dtExchange_*std::expm1(-P.dragCoeff[i]*dtExchange_/m);
         const vector J(P.dragImpulse[i][0], P.dragImpulse[i][1], P.dragImpulse[i][2]);
@@ -243,25 +260,42 @@ void Foam::demFluidCoupling::setParticleForces
     dem::demParticles& P = cloud_.system().particles();
     const scalar pi = constant::mathematical::pi;
     const volVectorField gradp(fvc::grad(p));
-    for (std::size_t i = 0; i < P.size(); ++i)
+    const std::size_t N = P.size();
+
+    // what each particle sees: u, grad p, alphac, nu weighted over its cells;
+    // the parts of kernels cut by processor boundaries come from the ghosts
+    constexpr label nc = 8;
+    std::vector<scalar> seen(nc*N, 0);
+    std::vector<bool> publish(N, false);
+    for (std::size_t i = 0; i < N; ++i)
     {
-        P.dragImpulse[i] = dem::vec3::Zero();
-        // ghosts get their owner's values from the processor exchange
-        if (P.ghost[i]) continue;
-        vector u(Zero), gp(Zero);
-        scalar a = 0, nui = 0;
+        scalar* q = &seen[nc*i];
         for (label k = voidFraction_.begin(i); k < voidFraction_.end(i); ++k)
         {
             const label c = voidFraction_.cell(k);
             const scalar w = voidFraction_.weight(k);
-            u += w*U[c];
-            gp += w*gradp[c];
-            a += w*alphaParticles_[c];
-            nui += w*nu[c];
+            for (direction d = 0; d < 3; ++d)
+            {
+                q[d] += w*U[c][d];
+                q[3 + d] += w*gradp[c][d];
+            }
+            q[6] += w*alphaParticles_[c];
+            q[7] += w*nu[c];
         }
+        publish[i] = P.ghost[i] && voidFraction_.end(i) > voidFraction_.begin(i);
+    }
+    demVoidFraction::sumOverProcessors(P, publish, nc, seen);
+
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        P.dragImpulse[i] = dem::vec3::Zero();
+        // ghosts get their owner's values from the processor exchange
+        if (P.ghost[i]) continue;
+        const scalar* q = &seen[nc*i];
+        const vector u(q[0], q[1], q[2]), gp(q[3], q[4], q[5]);
         const vector v(P.v[i][0], P.v[i][1], P.v[i][2]);
         const scalar d = 2*P.radius[i];
-        P.dragCoeff[i] = drag_.beta(d, a, mag(u - v), rhoFluid_, nui);
+        P.dragCoeff[i] = drag_.beta(d, q[6], mag(u - v), rhoFluid_, q[7]);
         P.uFluid[i] = dem::vec3(u.x(), u.y(), u.z());
         const scalar Vp = pi/6*pow3(d);
         const vector fp = pressureGradientForce_ ? -Vp*rhoFluid_*gp : vector::zero;

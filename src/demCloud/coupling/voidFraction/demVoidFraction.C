@@ -4,6 +4,11 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demVoidFraction.H"
+#include "processorPolyPatch.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
+
+#include <unordered_map>
 
 #include <cmath>
 
@@ -42,38 +47,94 @@ Foam::demVoidFraction::demVoidFraction
 }
 
 
-void Foam::demVoidFraction::addGaussian(const point& x, const label c0)
+bool Foam::demVoidFraction::addGaussian(const point& x, const label c0)
 {
     // the cells around c0 whose centres lie within the kernel radius,
-    // reached through face neighbours; weights V_c exp(-4.5 r^2/R^2)
-    // (sigma = R/3), normalised to 1
+    // reached through face neighbours; raw weights V_c exp(-4.5 r^2/R^2)
+    // (sigma = R/3). Returns whether the kernel touches a processor patch.
     const scalar R2 = sqr(kernelRadius_);
     const vectorField& C = mesh_.cellCentres();
     const scalarField& V = mesh_.cellVolumes();
     const labelListList& nbrs = mesh_.cellCells();
-    const label first = cell_.size();
+    const cellList& cells = mesh_.cells();
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    const label nInternal = mesh_.nInternalFaces();
+    bool cut = false;
     visited_.clear();
     front_.clear();
     front_.append(c0);
     visited_.insert(c0);
-    scalar sum = 0;
     for (label k = 0; k < front_.size(); ++k)
     {
         const label c = front_[k];
         const scalar r2 = magSqr(C[c] - x);
-        if (c != c0 && r2 > R2) continue;   // outside: not taken, not expanded
-        const scalar w = V[c]*std::exp(-4.5*r2/R2);
+        if (k > 0 && r2 > R2) continue;   // outside: not taken, not expanded
         cell_.append(c);
-        weight_.append(w);
-        sum += w;
+        weight_.append(V[c]*std::exp(-4.5*r2/R2));
         for (const label n : nbrs[c])
         {
             if (visited_.insert(n)) front_.append(n);
         }
+        if (Pstream::parRun() && !cut)
+        {
+            for (const label f : cells[c])
+            {
+                if (f >= nInternal && isA<processorPolyPatch>(patches[patches.whichPatch(f)]))
+                {
+                    cut = true;
+                    break;
+                }
+            }
+        }
     }
-    for (label k = first; k < cell_.size(); ++k)
+    return cut;
+}
+
+
+void Foam::demVoidFraction::sumOverProcessors
+(
+    const dem::demParticles& P,
+    const std::vector<bool>& publish,
+    const label nComp,
+    std::vector<scalar>& values
+)
+{
+    if (!Pstream::parRun()) return;
+    // every processor publishes (origProc, origId, values) of the particles
+    // marked; each adds what the others published for the same particle
+    List<scalarList> all(Pstream::nProcs());
+    DynamicList<scalar> mine;
+    for (std::size_t i = 0; i < P.size(); ++i)
     {
-        weight_[k] /= sum;
+        if (!publish[i]) continue;
+        mine.append(scalar(dem::origProcOf(P.id[i])));
+        mine.append(scalar(dem::origIdOf(P.id[i])));
+        for (label k = 0; k < nComp; ++k) mine.append(values[nComp*i + k]);
+    }
+    all[Pstream::myProcNo()].transfer(mine);
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+
+    std::unordered_map<dem::particleId, std::size_t> index;
+    for (std::size_t i = 0; i < P.size(); ++i) index.emplace(P.id[i], i);
+    const std::vector<scalar> own(values);
+    forAll(all, proc)
+    {
+        if (proc == Pstream::myProcNo()) continue;
+        const scalarList& d = all[proc];
+        for (label k = 0; k + 2 + nComp <= d.size(); k += 2 + nComp)
+        {
+            const dem::particleId id = dem::makeParticleId
+            (
+                std::uint32_t(d[k]), std::uint64_t(d[k + 1])
+            );
+            const auto it = index.find(id);
+            if (it == index.end()) continue;
+            for (label c = 0; c < nComp; ++c)
+            {
+                values[nComp*it->second + c] += d[k + 2 + c];
+            }
+        }
     }
 }
 
@@ -102,54 +163,112 @@ void Foam::demVoidFraction::update
         vector(-s, s, s), vector(-s, s, -s), vector(-s, -s, s), vector(-s, -s, -s)
     };
 
+    // Raw weights in this processor's cells, for its own particles and for
+    // the ghosts (halo copies) of the neighbours' particles: a kernel cut by
+    // a processor boundary is completed by the other side's ghost, so that
+    // the decomposed result equals the serial one
     start_.clear();
     cell_.clear();
     weight_.clear();
     start_.append(0);
-    for (std::size_t i = 0; i < P.size(); ++i)
+    const std::size_t N = P.size();
+    std::vector<scalar> sum(N, 0);
+    std::vector<bool> publish(N, false);
+    std::vector<label> centre(N, -1);
+    for (std::size_t i = 0; i < N; ++i)
     {
-        if (!P.ghost[i])
+        const point x = located(P.x[i]);
+        const label c0 = mesh_.findCell(x, polyMesh::CELL_TETS);
+        centre[i] = c0;
+        if (!P.ghost[i] && c0 < 0)
         {
-            const point x = located(P.x[i]);
-            const label c0 = mesh_.findCell(x, polyMesh::CELL_TETS);
-            if (c0 < 0)
-            {
-                FatalErrorInFunction
-                    << "DEM particle origProcId " << dem::origProcOf(P.id[i])
-                    << " origId " << label(dem::origIdOf(P.id[i])) << " at "
-                    << x << " is outside the mesh of processor "
-                    << Pstream::myProcNo() << exit(FatalError);
-            }
-            if (model_ == model::centre)
+            FatalErrorInFunction
+                << "DEM particle origProcId " << dem::origProcOf(P.id[i])
+                << " origId " << label(dem::origIdOf(P.id[i])) << " at "
+                << x << " is outside the mesh of processor "
+                << Pstream::myProcNo() << exit(FatalError);
+        }
+        const label first = cell_.size();
+        if (model_ == model::centre)
+        {
+            if (!P.ghost[i])
             {
                 cell_.append(c0);
                 weight_.append(1);
             }
-            else if (model_ == model::gaussian)
+        }
+        else if (model_ == model::gaussian)
+        {
+            label from = c0;
+            if (from < 0)
             {
-                addGaussian(x, c0);
+                // a ghost: start from this side's cell nearest to its centre
+                const pointIndexHit h =
+                    mesh_.cellTree().findNearest(x, sqr(kernelRadius_));
+                if (h.hit()) from = h.index();
             }
-            else
+            if (from >= 0)
             {
-                const label first = cell_.size();
-                for (const vector& o : offsets)
+                const bool cut = addGaussian(x, from);
+                if (P.ghost[i] && c0 < 0 && magSqr(mesh_.cellCentres()[from] - x) > sqr(kernelRadius_))
                 {
-                    const point xs =
-                        located(P.x[i] + P.radius[i]*dem::vec3(o.x(), o.y(), o.z()));
-                    label c = o == vector::zero ? c0 : mesh_.findCell(xs, polyMesh::CELL_TETS);
-                    if (c < 0) c = c0;
-                    // merge repeated cells of this particle
-                    label k = first;
-                    while (k < cell_.size() && cell_[k] != c) ++k;
-                    if (k == cell_.size())
-                    {
-                        cell_.append(c);
-                        weight_.append(0);
-                    }
-                    weight_[k] += 1.0/15.0;
+                    // the nearest cell is outside the kernel: nothing here
+                    cell_.setSize(first);
+                    weight_.setSize(first);
                 }
+                publish[i] = P.ghost[i] || cut;
             }
         }
+        else
+        {
+            // one raw weight per sample point found in this processor's cells
+            for (const vector& o : offsets)
+            {
+                const point xs =
+                    located(P.x[i] + P.radius[i]*dem::vec3(o.x(), o.y(), o.z()));
+                const label c = o == vector::zero ? c0 : mesh_.findCell(xs, polyMesh::CELL_TETS);
+                if (c < 0) continue;
+                label k = first;
+                while (k < cell_.size() && cell_[k] != c) ++k;
+                if (k == cell_.size())
+                {
+                    cell_.append(c);
+                    weight_.append(0);
+                }
+                weight_[k] += 1;
+            }
+            publish[i] = P.ghost[i];
+        }
+        for (label k = first; k < cell_.size(); ++k) sum[i] += weight_[k];
+        if (P.ghost[i] && cell_.size() == first) publish[i] = false;
         start_.append(cell_.size());
+    }
+
+    // totals over all processors, then normalised weights
+    if (model_ != model::centre)
+    {
+        sumOverProcessors(P, publish, 1, sum);
+    }
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        scalar total = model_ == model::centre ? 1 : sum[i];
+        if (model_ == model::divided)
+        {
+            // sample points found on no processor (outside the mesh, e.g.
+            // through a wall the particle overlaps) count for the centre
+            // cell, which the owner holds
+            const scalar missing = 15 - sum[i];
+            if (!P.ghost[i] && missing > 0.5)
+            {
+                label k = start_[i];
+                while (k < start_[i + 1] && cell_[k] != centre[i]) ++k;
+                weight_[k] += missing;   // the centre point is always local
+            }
+            total = 15;
+        }
+        for (label k = start_[i]; k < start_[i + 1]; ++k)
+        {
+            weight_[k] /= total;
+        }
     }
 }

@@ -14,8 +14,7 @@ Description
     divided  15 sample points (the centre, 6 on the axes and 8 on the
              diagonals at 0.75 r) each carrying 1/15 of the particle: smooth
              when a cell is not much larger than a particle. A sample point
-             outside this processor's cells counts for the centre's cell
-             (volume stays conserved; the smoothing is one-sided there).
+             outside the mesh counts for the centre's cell.
     gaussian every cell whose centre lies within kernelRadius R of the
              particle centre (reached through face neighbours on this
              processor), weight V_c exp(-4.5 r^2/R^2) normalised: for cells
@@ -23,9 +22,13 @@ Description
              put a particle's volume into too few cells (the liquid fraction
              then jumps between 1 and its minimum as particles move, and the
              continuity equation turns those jumps into spurious liquid
-             velocities). R of about 2-3 particle diameters is typical;
-             processor and cyclic boundaries cut the kernel (one-sided,
-             conserved).
+             velocities). R of about 1.5-3 particle diameters is typical;
+             cyclic boundaries cut the kernel (one-sided, conserved).
+
+    In parallel a kernel that reaches across a processor boundary is
+    completed there through the particle's ghost (the halo is at least a
+    diameter plus the skin, so the divided kernel is always covered; a
+    gaussian kernel radius beyond the halo width is cut there).
 
 SourceFiles
     demVoidFraction.C
@@ -67,8 +70,9 @@ private:
     DynamicList<label> front_;
     labelHashSet visited_;
 
-    //- Append the gaussian entries of a particle at x in cell c0
-    void addGaussian(const point& x, label c0);
+    //- Append the raw gaussian entries of a particle at x from cell c0;
+    //  true when the kernel reaches a processor patch
+    bool addGaussian(const point& x, label c0);
 
 public:
 
@@ -77,12 +81,26 @@ public:
 
     static wordList names();
 
-    //- Locate every real particle (ghosts get no entries), positions wrapped
-    //  into the periodic box; FatalError for a particle whose centre is
-    //  outside this processor's cells
+    //- Locate every particle, positions wrapped into the periodic box. Own
+    //  particles and ghosts both get the entries of this processor's cells
+    //  (a ghost's part of a kernel cut by a processor boundary; none with
+    //  centre), with weights normalised over all processors, so that the
+    //  decomposed fields equal the serial ones. FatalError for an own
+    //  particle whose centre is outside this processor's cells
     void update(const dem::demParticles& P, const dem::demPeriodicBox& periodic);
 
     model kernel() const { return model_; }
+
+    //- In parallel: add to values[nComp*i + k] of every particle i (own or
+    //  ghost) what the other processors published for the same particle;
+    //  each processor publishes the particles marked in 'publish'
+    static void sumOverProcessors
+    (
+        const dem::demParticles& P,
+        const std::vector<bool>& publish,
+        label nComp,
+        std::vector<scalar>& values
+    );
 
     label begin(label i) const { return start_[i]; }
     label end(label i) const { return start_[i + 1]; }

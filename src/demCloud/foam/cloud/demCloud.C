@@ -336,6 +336,10 @@ void Foam::demCloud::evolve()
     try
     {
         system_->advance(deltaT);
+        // at the end of each fluid step every particle on the processor of
+        // its cell, periodic positions wrapped (the same in serial and in
+        // parallel, and the state a restart reads back)
+        system_->redistribute();
     }
     catch (const dem::numericalError& err)
     {

@@ -129,6 +129,9 @@ public:
 
         const word& name() const { return cloudName_; }
         const dictionary& dict() const { return dict_; }
+
+        //- The processor exchange (parallel runs), else nullptr
+        const demProcessorExchange* exchange() const { return exchange_.get(); }
         const std::vector<dem::speciesParams>& species() const { return species_; }
         dem::demSystem& system() { return *system_; }
         const dem::demSystem& system() const { return *system_; }

@@ -308,9 +308,14 @@ void Foam::demProcessorExchange::migrate(dem::demSystem& s)
 
     std::vector<byteBuffer> out(neighbours_.size());
     DynamicList<label> leaving;
+    const dem::demPeriodicBox& periodic = s.settings().periodic;
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         if (P.ghost[i]) continue;
+        // a particle through a cyclic end is back in the box (and on this
+        // processor: periodic directions are not decomposed); the kernel's
+        // list build that follows wraps the same way
+        periodic.wrap(P.x[i]);
         const point x(P.x[i][0], P.x[i][1], P.x[i][2]);
         if (mesh_.findCell(x, polyMesh::CELL_TETS) < 0) leaving.append(label(i));
     }

@@ -911,6 +911,19 @@ void Foam::dem::demSystem::substep()
     time_ += dt;
 }
 
+void Foam::dem::demSystem::redistribute()
+{
+    if (!initialised_)
+    {
+        throw parameterError("initialise", "not called", "call initialise(dt) first", "demSystem");
+    }
+    if (exchange_)
+    {
+        exchange_->rebuild(*this);
+    }
+    rebuild();
+}
+
 void Foam::dem::demSystem::step()
 {
     if (!initialised_)

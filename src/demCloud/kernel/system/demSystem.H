@@ -185,6 +185,12 @@ public:
 
     //- Rebuild the neighbour and wall lists now
     void rebuildLists() { rebuild(); }
+
+    //- Hand every particle to the processor that owns its position (through
+    //  the exchange, if any), wrap periodic positions and rebuild the lists:
+    //  after it each particle lies in its own processor's part of the mesh
+    //  (what the fluid coupling needs) and positions equal what is written
+    void redistribute();
     //- Change the step (re-checked)
     void setTimeStep(double dt);
 
