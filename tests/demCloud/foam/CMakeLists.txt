@@ -19,3 +19,7 @@ add_test(NAME demParticleFoam.restartContinues COMMAND bash "${dir}/cloud/restar
 set_tests_properties(demParticleFoam.restartContinues PROPERTIES LABELS case TIMEOUT 600)
 add_test(NAME demParticleFoam.restartContinues.np2 COMMAND bash "${dir}/cloud/restart.sh" 2)
 set_tests_properties(demParticleFoam.restartContinues.np2 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
+add_test(NAME demParticleFoam.periodicRestartContinues COMMAND bash "${dir}/cloud/periodicRestart.sh")
+set_tests_properties(demParticleFoam.periodicRestartContinues PROPERTIES LABELS case TIMEOUT 600)
+add_test(NAME demParticleFoam.periodicRestartContinues.np4 COMMAND bash "${dir}/cloud/periodicRestart.sh" 4)
+set_tests_properties(demParticleFoam.periodicRestartContinues.np4 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)

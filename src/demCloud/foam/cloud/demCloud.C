@@ -8,6 +8,7 @@
 #include "demWallPatches.H"
 #include "uniformDimensionedFields.H"
 #include "Time.H"
+#include "processorCyclicPolyPatch.H"
 
 #include <cmath>
 #include <sstream>
@@ -91,14 +92,32 @@ Foam::dem::demSettings Foam::demCloud::readSettings() const
             const scalar L = global.max()[k] - global.min()[k];
             label split =
                 (local.max()[k] - local.min()[k] < (1 - 1e-9)*L) ? 1 : 0;
+            // ... and every line along it: cyclic faces between two
+            // processors (processorCyclic, e.g. after a cut that is not a
+            // plane) would wrap particles onto another processor
+            word through;
+            for (const polyPatch& pp : mesh_.boundaryMesh())
+            {
+                if (!isA<processorCyclicPolyPatch>(pp) || pp.empty()) continue;
+                const vector n = pp.faceAreas()[0]/mag(pp.faceAreas()[0]);
+                if (mag(n[k]) > 0.5)
+                {
+                    split = 1;
+                    through = pp.name();
+                }
+            }
             reduce(split, maxOp<label>());
             if (split)
             {
                 FatalIOErrorInFunction(pd)
                     << "The decomposition splits the periodic direction " << d
                     << ": every processor's part of the mesh must span the"
-                    << " whole periodic length " << L << " m (decompose"
-                    << " across the other directions)" << exit(FatalIOError);
+                    << " whole periodic length " << L << " m and hold whole"
+                    << " lines of cells along it"
+                    << (through.empty() ? word::null : word(" (processor " + Foam::name(Pstream::myProcNo()) + " has the cyclic faces " + through + ")"))
+                    << "; decompose across the other directions only, with"
+                    << " plane cuts (e.g. method simple with cell counts"
+                    << " divisible by the parts, or manual)" << exit(FatalIOError);
             }
         }
     }

@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# Case test: a shaken bed in a box with periodic z ends (tests/cases/demPeriodicBox),
+# stopped at a write time and restarted, ends bit for bit where the uninterrupted run
+# ends, serial or on N processors. Particles cross the periodic ends (counted from the
+# jumps between writes). On N processors, a decomposition that splits the periodic
+# direction is refused with the keyword and the reason.
+#   periodicRestart.sh [N]
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+DEM_TEST_TOP=$(cd "$here/../../../.." && pwd)
+. "$here/../demCaseSetup.sh"
+np=${1:-1}
+work=$(mktemp -d "${TMPDIR:-/tmp}/demTest-periodicRestart-XXXXXX")
+trap '[ -n "${DEM_KEEP_TEST_CASES:-}" ] || rm -rf "$work"' EXIT
+
+run() {
+    if [ "$np" -gt 1 ]; then runParallel "$1" "$np" demParticleFoam; else runIn "$1" demParticleFoam; fi
+}
+prepare() {
+    local d=$1 endTime=$2
+    cp -r "$DEM_PROJECT_DIR/tests/cases/demPeriodicBox" "$d"
+    sed -i "s/^endTime .*/endTime         $endTime;/; s/^deltaT .*/deltaT          1e-3;/;
+            s/^writeControl .*/writeControl    runTime;/; s/^writeInterval .*/writeInterval   0.005;/" \
+        "$d/system/controlDict"
+    sed -i 's/^    seed        2021;/    seed        2021;\n    UFluctuation 1.0;/' "$d/constant/demCloudProperties"
+    sed -i "s/^numberOfSubdomains .*/numberOfSubdomains $np;/" "$d/system/decomposeParDict"
+    [ "$np" = 2 ] && sed -i "s/n           (2 2 1);/n           (2 1 1);/" "$d/system/decomposeParDict"
+    # 4 x 4 cells across: the simple decomposition cuts along planes
+    sed -i "s/(5 5 9)/(${CELLS:-4 4 9})/" "$d/system/blockMeshDict"
+    runIn "$d" blockMesh
+    runIn "$d" demInsertParticles
+    [ "$np" -gt 1 ] && runIn "$d" decomposePar
+    return 0
+}
+
+prepare "$work/straight" 0.05
+run "$work/straight"
+prepare "$work/restarted" 0.025
+run "$work/restarted"
+sed -i "s/^startFrom .*/startFrom       latestTime;/; s/^endTime .*/endTime         0.05;/" \
+    "$work/restarted/system/controlDict"
+run "$work/restarted"
+if [ "$np" -gt 1 ]; then
+    runIn "$work/straight" reconstructPar
+    runIn "$work/restarted" reconstructPar -latestTime
+    np=1 prepare "$work/serial" 0.05
+    runIn "$work/serial" demParticleFoam
+else
+    ln -s "$work/straight" "$work/serial"
+fi
+
+"$DEM_PYTHON" - "$work/straight" "$work/restarted" "$work/serial" <<'PY'
+import sys, os
+sys.path.insert(0, os.path.join(os.environ["DEM_PROJECT_DIR"], "tests", "tools"))
+import numpy as np
+from foamFieldIO import read_cloud_field
+def cloud(case, t):
+    d = f"{case}/{t}/lagrangian/demCloud"
+    ids = read_cloud_field(f"{d}/origId").astype(int)
+    o = np.argsort(ids)
+    return ids[o], read_cloud_field(f"{d}/x")[o], read_cloud_field(f"{d}/U")[o], read_cloud_field(f"{d}/omega")[o]
+times = ["0"] + ["%g" % (0.005 * k) for k in range(1, 11)]
+zs = [cloud(sys.argv[1], t)[1][:, 2] for t in times]
+crossings = sum(int(np.sum(np.abs(b - a) > 0.045)) for a, b in zip(zs, zs[1:]))
+inside = all(((z >= 0) & (z < 0.09)).all() for z in zs)
+a, b = cloud(sys.argv[1], "0.05"), cloud(sys.argv[2], "0.05")
+ok = np.array_equal(a[0], b[0]) and crossings > 0 and inside
+dx, du, dw = (np.abs(a[k] - b[k]).max() for k in (1, 2, 3))
+print(f"{crossings} crossings of the periodic ends between writes; written z inside [0, 0.09): {inside}")
+print(f"restarted vs uninterrupted: max |dx| = {dx:.3e} m, |dU| = {du:.3e} m/s, |domega| = {dw:.3e} 1/s")
+c = cloud(sys.argv[3], "0.05")
+ex, eu, ew = (np.abs(a[k] - c[k]).max() for k in (1, 2, 3))
+print(f"uninterrupted vs serial: max |dx| = {ex:.3e} m, |dU| = {eu:.3e} m/s, |domega| = {ew:.3e} 1/s")
+ok = ok and np.array_equal(a[0], c[0]) and max(dx, du, dw, ex, eu, ew) == 0
+print("PASS" if ok else "FAIL")
+sys.exit(0 if ok else 1)
+PY
+
+if [ "$np" -gt 1 ]; then
+    # a decomposition across z would wrap particles onto another processor: refused
+    d="$work/splitPeriodic"
+    prepare "$d" 0.002 > /dev/null 2>&1 || true
+    sed -i "s/n           ([0-9 ]*);/n           (1 1 $np);/" "$d/system/decomposeParDict"
+    rm -rf "$d"/processor*
+    runIn "$d" decomposePar
+    if ( cd "$d" && mpirun -np "$np" --oversubscribe demParticleFoam -parallel > log.split 2>&1 ); then
+        echo "FAIL: a decomposition across the periodic direction was accepted"; exit 1
+    fi
+    grep -q "The decomposition splits the periodic direction z" "$d/log.split" \
+        || { echo "FAIL: no clear error:"; grep -A4 FATAL "$d/log.split" | head; exit 1; }
+    echo "decomposition across the periodic direction refused as expected"
+
+    # 5 x 5 cells across: the simple cuts are not planes, some lines along z are split
+    d="$work/splitLines"
+    CELLS="5 5 9" prepare "$d" 0.002
+    if ( cd "$d" && mpirun -np "$np" --oversubscribe demParticleFoam -parallel > log.split 2>&1 ); then
+        echo "FAIL: a decomposition that splits lines along the periodic direction was accepted"; exit 1
+    fi
+    grep -q "hold whole lines of cells along it" "$d/log.split" \
+        || { echo "FAIL: no clear error:"; grep -A4 FATAL "$d/log.split" | head; exit 1; }
+    echo "decomposition with cyclic faces between processors refused as expected"
+fi
