@@ -90,6 +90,57 @@ TEST(demFluidCoupling, volumeAndMomentumAreConservedByBothKernels)
 }
 
 
+TEST(demFluidCoupling, fluidTorqueSeesHalfTheVorticity)
+{
+    // a simple shear u = (y/h, 0, 0): curl u = (0, 0, -1/h), so a particle
+    // sees omegaFluid = -1/(2h) z and the Stokes rotational drag pi mu d^3
+    coupledBox b = makeCoupledBox
+    (
+        "mode oneWay; drag SchillerNaumann; voidFraction centre; alphacMin 0.05;"
+        " fluidTorque yes; rhoFluid 1000;"
+    );
+    const fvMesh& mesh = b.c->mesh();
+    const scalar h = 0.05, nu0 = 1e-6;
+    volVectorField U
+    (
+        IOobject("U", mesh.time().timeName(), mesh), mesh,
+        dimensionedVector("zero", dimVelocity, Zero), "zeroGradient"
+    );
+    U.primitiveFieldRef() = vector(1, 0, 0)*mesh.C().component(1)/h;
+    U.correctBoundaryConditions();
+    volScalarField p
+    (
+        IOobject("p", mesh.time().timeName(), mesh), mesh,
+        dimensionedScalar("zero", sqr(dimVelocity), 0), "zeroGradient"
+    );
+    volScalarField nu
+    (
+        IOobject("nu", mesh.time().timeName(), mesh), mesh,
+        dimensionedScalar("nu", sqr(dimLength)/dimTime, nu0), "zeroGradient"
+    );
+    volScalarField alphac
+    (
+        IOobject("alphac", mesh.time().timeName(), mesh), mesh,
+        dimensionedScalar("one", dimless, 1), "zeroGradient"
+    );
+    b.coupling->initialise(U, p, nu, alphac);
+    const dem::demParticles& P = b.cloud->system().particles();
+    ASSERT_GT(P.size(), 0u);
+    label interior = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        const scalar d = 2*P.radius[i];
+        EXPECT_NEAR(P.rotDragCoeff[i], constant::mathematical::pi*1000*nu0*pow3(d), 1e-12*P.rotDragCoeff[i]);
+        EXPECT_NEAR(P.omegaFluid[i][0], 0, 1e-9);
+        EXPECT_NEAR(P.omegaFluid[i][1], 0, 1e-9);
+        // boundary cells see a one-sided gradient; interior cells the exact one
+        EXPECT_LE(std::abs(P.omegaFluid[i][2]), 1/(2*h)*(1 + 1e-9));
+        if (std::abs(P.omegaFluid[i][2] + 1/(2*h)) < 1e-9/h) ++interior;
+    }
+    EXPECT_GT(interior, label(P.size())/4);
+}
+
+
 TEST(demFluidCoupling, dragLawsHaveTheStokesLimit)
 {
     const scalar d = 1e-4, rho = 1000, nu = 1e-6;

@@ -153,3 +153,27 @@ TEST(DemFluidDrag, StiffDragInABedOnAWallStaysBounded)
     EXPECT_GT(zMin, 0.95*s.d/2);
     EXPECT_LT(zMin, s.d/2);
 }
+
+TEST(DemFluidDrag, FluidTorqueSpinsTheParticleDownExactlyForAnyResponseTime)
+{
+    // I dw/dt = beta_r (W - w): w = W + (w0 - W) exp(-beta_r t/I)
+    for (const double ratio : {0.01, 1.0, 1e4})    // beta_r dt / I
+    {
+        dragScene s;
+        s.settings.gravity = vec3::Zero();
+        demSystem sys(s.table, s.settings);
+        sys.addParticle(1, 0, s.d, vec3(0, 0, 1), vec3::Zero(), vec3(0, 0, 50));
+        const double dt = 1e-5, I = sys.particles().inertia[0], beta = ratio*I/dt;
+        const vec3 W(0, 3, -10);
+        sys.particles().rotDragCoeff[0] = beta;
+        sys.particles().omegaFluid[0] = W;
+        sys.initialise(dt);
+        for (int k = 1; k <= 100; ++k)
+        {
+            sys.step();
+            const double decay = std::exp(-beta*k*dt/I);
+            const vec3 exact = W + (vec3(0, 0, 50) - W)*decay;
+            ASSERT_LT((sys.particles().omega[0] - exact).norm(), 1e-10*60) << ratio << " " << k;
+        }
+    }
+}

@@ -6,6 +6,7 @@
 #include "demFluidCoupling.H"
 #include "demSpeciesDict.H"
 #include "fvcGrad.H"
+#include "fvcCurl.H"
 #include "fvmSup.H"
 #include "mathematicalConstants.H"
 
@@ -71,6 +72,10 @@ Foam::demFluidCoupling::demFluidCoupling(const fvMesh& mesh, demCloud& cloud)
     (
         cloud.dict().subDict("coupling").getOrDefault<bool>("pressureGradientForce", true)
     ),
+    fluidTorque_
+    (
+        cloud.dict().subDict("coupling").getOrDefault<bool>("fluidTorque", false)
+    ),
     rhoFluid_(readPositiveScalar(cloud.dict().subDict("coupling"), "rhoFluid")),
     alphaParticles_
     (
@@ -128,7 +133,8 @@ Foam::demFluidCoupling::demFluidCoupling(const fvMesh& mesh, demCloud& cloud)
         << (mode_ == couplingMode::twoWay ? "twoWay" : mode_ == couplingMode::oneWay ? "oneWay" : "none")
         << ", drag " << d.get<word>("drag") << ", void fraction "
         << d.get<word>("voidFraction") << ", alphacMin " << alphacMin_
-        << ", pressure-gradient force " << pressureGradientForce_ << endl;
+        << ", pressure-gradient force " << pressureGradientForce_
+        << ", fluid torque " << fluidTorque_ << endl;
 }
 
 
@@ -259,12 +265,16 @@ void Foam::demFluidCoupling::setParticleForces
 {
     dem::demParticles& P = cloud_.system().particles();
     const scalar pi = constant::mathematical::pi;
-    const volVectorField gradp(fvc::grad(p));
+    // grad p only where the pressure-gradient force is asked for
+    tmp<volVectorField> tgradp, tcurlU;
+    if (pressureGradientForce_) tgradp = fvc::grad(p);
+    if (fluidTorque_) tcurlU = fvc::curl(U);
     const std::size_t N = P.size();
 
-    // what each particle sees: u, grad p, alphac, nu weighted over its cells;
-    // the parts of kernels cut by processor boundaries come from the ghosts
-    constexpr label nc = 8;
+    // what each particle sees: u, grad p, alphac, nu, curl u weighted over
+    // its cells; the parts of kernels cut by processor boundaries come from
+    // the ghosts
+    constexpr label nc = 11;
     std::vector<scalar> seen(nc*N, 0);
     std::vector<bool> publish(N, false);
     for (std::size_t i = 0; i < N; ++i)
@@ -277,7 +287,14 @@ void Foam::demFluidCoupling::setParticleForces
             for (direction d = 0; d < 3; ++d)
             {
                 q[d] += w*U[c][d];
-                q[3 + d] += w*gradp[c][d];
+            }
+            if (pressureGradientForce_)
+            {
+                for (direction d = 0; d < 3; ++d) q[3 + d] += w*tgradp()[c][d];
+            }
+            if (fluidTorque_)
+            {
+                for (direction d = 0; d < 3; ++d) q[8 + d] += w*tcurlU()[c][d];
             }
             q[6] += w*alphaParticles_[c];
             q[7] += w*nu[c];
@@ -300,6 +317,12 @@ void Foam::demFluidCoupling::setParticleForces
         const scalar Vp = pi/6*pow3(d);
         const vector fp = pressureGradientForce_ ? -Vp*rhoFluid_*gp : vector::zero;
         P.fExt[i] = dem::vec3(fp.x(), fp.y(), fp.z());
+        if (fluidTorque_)
+        {
+            // Stokes rotational drag: T = pi mu d^3 (curl(u)/2 - omega)
+            P.rotDragCoeff[i] = pi*rhoFluid_*q[7]*pow3(d);
+            P.omegaFluid[i] = 0.5*dem::vec3(q[8], q[9], q[10]);
+        }
     }
 }
 

@@ -19,6 +19,8 @@ Description
         kernelRadius    0.006;      // [m] > 0, gaussian only
         alphacMin       0.3;        // liquid fraction clipped to (0, 1)
         pressureGradientForce yes;  // -V_p rho grad(p) on the particles
+        fluidTorque     no;         // yes: Stokes rotational drag
+                                    // pi mu d^3 (curl(u)/2 - omega)
         rhoFluid        1000;       // [kg/m3], = fluidDensity (buoyancy)
     }
     \endverbatim
@@ -80,6 +82,7 @@ private:
     demVoidFraction voidFraction_;
     scalar alphacMin_;
     bool pressureGradientForce_;
+    bool fluidTorque_;
     scalar rhoFluid_;
 
     //- Liquid fraction from the particles (drag input in every mode)

@@ -70,26 +70,26 @@ struct particleState
     dem::particleId id;
     std::int32_t species;
     double radius;
-    double dragCoeff;
-    dem::vec3 x, v, omega, f, torque, fExt, tExt, uFluid, dragImpulse;
+    double dragCoeff, rotDragCoeff;
+    dem::vec3 x, v, omega, f, torque, fExt, tExt, uFluid, dragImpulse, omegaFluid;
 
     static particleState of(const dem::demParticles& P, std::size_t i)
     {
         return
         {
-            P.id[i], P.species[i], P.radius[i], P.dragCoeff[i],
+            P.id[i], P.species[i], P.radius[i], P.dragCoeff[i], P.rotDragCoeff[i],
             P.x[i], P.v[i], P.omega[i], P.f[i], P.torque[i],
-            P.fExt[i], P.tExt[i], P.uFluid[i], P.dragImpulse[i]
+            P.fExt[i], P.tExt[i], P.uFluid[i], P.dragImpulse[i], P.omegaFluid[i]
         };
     }
 
     void put(byteBuffer& b) const
     {
-        b.put(id); b.put(species); b.put(radius); b.put(dragCoeff);
+        b.put(id); b.put(species); b.put(radius); b.put(dragCoeff); b.put(rotDragCoeff);
         for
         (
             const dem::vec3* v
-          : {&x, &this->v, &omega, &f, &torque, &fExt, &tExt, &uFluid, &dragImpulse}
+          : {&x, &this->v, &omega, &f, &torque, &fExt, &tExt, &uFluid, &dragImpulse, &omegaFluid}
         )
         {
             b.put((*v)[0]); b.put((*v)[1]); b.put((*v)[2]);
@@ -103,10 +103,11 @@ struct particleState
         s.species = b.get<std::int32_t>();
         s.radius = b.get<double>();
         s.dragCoeff = b.get<double>();
+        s.rotDragCoeff = b.get<double>();
         for
         (
             dem::vec3* v
-          : {&s.x, &s.v, &s.omega, &s.f, &s.torque, &s.fExt, &s.tExt, &s.uFluid, &s.dragImpulse}
+          : {&s.x, &s.v, &s.omega, &s.f, &s.torque, &s.fExt, &s.tExt, &s.uFluid, &s.dragImpulse, &s.omegaFluid}
         )
         {
             for (int k = 0; k < 3; ++k) (*v)[k] = b.get<double>();
@@ -127,6 +128,8 @@ struct particleState
         P.dragCoeff[i] = dragCoeff;
         P.uFluid[i] = uFluid;
         P.dragImpulse[i] = dragImpulse;
+        P.rotDragCoeff[i] = rotDragCoeff;
+        P.omegaFluid[i] = omegaFluid;
         return i;
     }
 };
@@ -475,11 +478,11 @@ void Foam::demProcessorExchange::transferState
 ) const
 {
     // Between rebuilds the routing is fixed and both sides know the counts:
-    // direct non-blocking messages of 19 doubles per particle (x, v, omega,
-    // f, torque, and the drag beta and uFluid that a ghost's predicted
-    // velocity needs), only between neighbours that have something to
-    // exchange
-    constexpr int nd = 19;
+    // direct non-blocking messages of 23 doubles per particle (x, v, omega,
+    // f, torque, and the fluid's uFluid, omegaFluid, beta and beta_r that a
+    // ghost's predicted velocities need), only between neighbours that have
+    // something to exchange
+    constexpr int nd = 23;
     dem::demParticles& P = s.particles();
     const label nNbr = neighbours_.size();
     std::vector<std::vector<double>> out(nNbr), in(nNbr);
@@ -504,11 +507,12 @@ void Foam::demProcessorExchange::transferState
         b.reserve(nd*send[n].size());
         for (const label i : send[n])
         {
-            for (const dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i], &P.uFluid[i]})
+            for (const dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i], &P.uFluid[i], &P.omegaFluid[i]})
             {
                 b.push_back((*v)[0]); b.push_back((*v)[1]); b.push_back((*v)[2]);
             }
             b.push_back(P.dragCoeff[i]);
+            b.push_back(P.rotDragCoeff[i]);
         }
         UOPstream::write
         (
@@ -526,12 +530,13 @@ void Foam::demProcessorExchange::transferState
         {
             if (i >= 0)
             {
-                for (dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i], &P.uFluid[i]})
+                for (dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i], &P.uFluid[i], &P.omegaFluid[i]})
                 {
                     (*v)[0] = d[0]; (*v)[1] = d[1]; (*v)[2] = d[2];
                     d += 3;
                 }
                 P.dragCoeff[i] = *d++;
+                P.rotDragCoeff[i] = *d++;
             }
             else
             {

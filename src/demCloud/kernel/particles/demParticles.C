@@ -26,6 +26,8 @@ std::size_t Foam::dem::demParticles::add
     dragCoeff.push_back(0);
     uFluid.push_back(vec3::Zero());
     dragImpulse.push_back(vec3::Zero());
+    rotDragCoeff.push_back(0);
+    omegaFluid.push_back(vec3::Zero());
     radius.push_back(r);
     mass.push_back(m);
     inertia.push_back(0.4*m*r*r);
@@ -57,7 +59,7 @@ void Foam::dem::demParticles::remove(std::size_t i)
 {
     moveLast(x, i); moveLast(v, i); moveLast(omega, i); moveLast(f, i);
     moveLast(torque, i); moveLast(fExt, i); moveLast(tExt, i);
-    moveLast(dragCoeff, i); moveLast(uFluid, i); moveLast(dragImpulse, i);
+    moveLast(dragCoeff, i); moveLast(uFluid, i); moveLast(dragImpulse, i); moveLast(rotDragCoeff, i); moveLast(omegaFluid, i);
     moveLast(radius, i); moveLast(mass, i); moveLast(inertia, i);
     moveLast(species, i); moveLast(id, i); moveLast(ghost, i);
 }
@@ -74,15 +76,15 @@ void Foam::dem::demParticles::reorder(const std::vector<std::size_t>& perm)
 {
     permute(x, perm); permute(v, perm); permute(omega, perm); permute(f, perm);
     permute(torque, perm); permute(fExt, perm); permute(tExt, perm);
-    permute(dragCoeff, perm); permute(uFluid, perm); permute(dragImpulse, perm);
+    permute(dragCoeff, perm); permute(uFluid, perm); permute(dragImpulse, perm); permute(rotDragCoeff, perm); permute(omegaFluid, perm);
     permute(radius, perm); permute(mass, perm); permute(inertia, perm);
     permute(species, perm); permute(id, perm); permute(ghost, perm);
 }
 
 std::size_t Foam::dem::demParticles::memoryBytes() const
 {
-    return 9*x.capacity()*sizeof(vec3)
-        + 4*radius.capacity()*sizeof(double)
+    return 10*x.capacity()*sizeof(vec3)
+        + 5*radius.capacity()*sizeof(double)
         + species.capacity()*sizeof(int)
         + id.capacity()*sizeof(particleId)
         + ghost.capacity();
@@ -91,6 +93,6 @@ std::size_t Foam::dem::demParticles::memoryBytes() const
 void Foam::dem::demParticles::clear()
 {
     x.clear(); v.clear(); omega.clear(); f.clear(); torque.clear();
-    fExt.clear(); tExt.clear(); dragCoeff.clear(); uFluid.clear(); dragImpulse.clear(); radius.clear(); mass.clear(); inertia.clear();
+    fExt.clear(); tExt.clear(); dragCoeff.clear(); uFluid.clear(); dragImpulse.clear(); rotDragCoeff.clear(); omegaFluid.clear(); radius.clear(); mass.clear(); inertia.clear();
     species.clear(); id.clear(); ghost.clear();
 }

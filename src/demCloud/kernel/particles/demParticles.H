@@ -11,6 +11,8 @@ Description
     response time m/beta is far below the DEM step stays stable and relaxes
     within one fluid step. dragImpulse accumulates the impulse the drag gave
     the particle since the caller last reset it (the fluid's share).
+    rotDragCoeff/omegaFluid: the fluid torque beta_r (omegaFluid - omega) on a
+    rotating particle, integrated the same way in the spin kicks.
     fExt/tExt are the per-particle hooks for the fluid coupling (pressure
     gradient, lift...): they are added to the contact forces each step and
     kept until the caller changes them.
@@ -40,6 +42,8 @@ public:
     std::vector<double> dragCoeff;  //!< fluid drag beta [kg/s]: F = beta (uFluid - v)
     std::vector<vec3> uFluid;       //!< fluid velocity seen by the particle
     std::vector<vec3> dragImpulse;  //!< drag impulse since the last reset [N s]
+    std::vector<double> rotDragCoeff;  //!< fluid torque beta_r [kg m2/s]: T = beta_r (omegaFluid - omega)
+    std::vector<vec3> omegaFluid;      //!< half the fluid's vorticity at the particle
     std::vector<double> radius;
     std::vector<double> mass;
     std::vector<double> inertia;  //!< 2/5 m r^2

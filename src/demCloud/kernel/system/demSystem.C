@@ -781,6 +781,19 @@ inline Foam::dem::vec3 kick
     return beta > 0 ? Foam::dem::vec3(k*(P.f[i] + beta*(P.uFluid[i] - P.v[i]))) : Foam::dem::vec3(k*P.f[i]);
 }
 
+// the same for the spin with the fluid torque beta_r (omegaFluid - omega)
+inline Foam::dem::vec3 spinKick
+(
+    const Foam::dem::demParticles& P, std::size_t i, double h
+)
+{
+    const double beta = P.rotDragCoeff[i];
+    const double k = kickFactor(h, P.inertia[i], beta);
+    return beta > 0
+      ? Foam::dem::vec3(k*(P.torque[i] + beta*(P.omegaFluid[i] - P.omega[i])))
+      : Foam::dem::vec3(k*P.torque[i]);
+}
+
 } // namespace
 
 void Foam::dem::demSystem::substep()
@@ -804,7 +817,7 @@ void Foam::dem::demSystem::substep()
             continue;
         }
         const vec3 dv = kick(P, i, h);
-        const vec3 dw = (h/P.inertia[i])*P.torque[i];
+        const vec3 dw = spinKick(P, i, h);
         P.v[i] += dv;
         P.omega[i] += dw;
         if (P.dragCoeff[i] > 0)
@@ -818,7 +831,7 @@ void Foam::dem::demSystem::substep()
         {
             vEnd_[i] = P.v[i] + dv;
         }
-        wEnd_[i] = P.omega[i] + dw;
+        wEnd_[i] = P.rotDragCoeff[i] > 0 ? vec3(P.omega[i] + spinKick(P, i, h)) : vec3(P.omega[i] + dw);
         const vec3 dx = dt*P.v[i];
         const double r = P.radius[i];
         if (std::isgreater(dx.squaredNorm(), r*r))
@@ -866,7 +879,7 @@ void Foam::dem::demSystem::substep()
         for (std::size_t i = 0; i < M; ++i)
         {
             vEnd_[i] = P.v[i] + kick(P, i, h);
-            wEnd_[i] = P.omega[i] + (h/P.inertia[i])*P.torque[i];
+            wEnd_[i] = P.omega[i] + spinKick(P, i, h);
         }
     }
     computeForces(dt);
@@ -881,7 +894,7 @@ void Foam::dem::demSystem::substep()
             P.dragImpulse[i] += P.mass[i]*dv - h*P.f[i];
         }
         P.v[i] += dv;
-        P.omega[i] += (h/P.inertia[i])*P.torque[i];
+        P.omega[i] += spinKick(P, i, h);
         if (settings_.checkFinite)
         {
             bad = bad || !std::isfinite(P.v[i].squaredNorm() + P.omega[i].squaredNorm()
