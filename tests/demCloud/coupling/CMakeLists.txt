@@ -35,3 +35,5 @@ foreach(variant "2;divided" "4;divided" "2;gaussian" "2;centre")
     set_tests_properties(demFluidCoupling.decomposedEqualsSerial.${kernel}.np${np}
         PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
 endforeach()
+add_test(NAME demFluidCoupling.restartContinues COMMAND bash "${dir}/coupledParallel.sh" restart)
+set_tests_properties(demFluidCoupling.restartContinues PROPERTIES LABELS case TIMEOUT 600)

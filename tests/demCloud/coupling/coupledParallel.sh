@@ -7,7 +7,11 @@
 # liquid velocities must agree to 1e-9 (a particle that lost its drag for one fluid step
 # after a migration would be off by about 1e-6 m, a ghost without its drag in the
 # dashpot prediction by more than 1e-9).
+# With N = restart: a serial run stopped at 0.015 s and restarted must end bit for bit
+# where the uninterrupted run ends (liquid fraction, particle forces and the fluid's sink
+# are rebuilt from the written state).
 #   coupledParallel.sh N [kernel]   (N 2: cut at mid-height; 4: also at mid-width;
+#                                    N restart: serial restart check;
 #                                    kernel divided (default), centre or gaussian)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -29,12 +33,12 @@ prepare() {
             s/region { type box; min ([^)]*); max ([^)]*); }/region { type box; min (0.002 0.022 0.002); max (0.018 0.038 0.018); }/;
             s/particles { S 1; }/particles { S 200; }/;
             s/^    seed        1;/    seed        1;\n    UFluctuation 0.05;/' "$d/constant/demCloudProperties"
-    sed -i 's/^endTime .*/endTime         0.03;/; s/^writeInterval .*/writeInterval   0.03;/' \
+    sed -i 's/^endTime .*/endTime         0.03;/; s/^writeInterval .*/writeInterval   0.015;/' \
         "$d/system/controlDict"
-    local n="(1 2 1)"; [ "$np" = 4 ] && n="(2 2 1)"
+    local n="(1 2 1)" nsub=$np; [ "$np" = 4 ] && n="(2 2 1)"; [ "$np" = restart ] && nsub=1
     cat > "$d/system/decomposeParDict" <<EOF
 FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
-numberOfSubdomains $np;
+numberOfSubdomains $nsub;
 method          simple;
 coeffs          { n $n; delta 0.001; }
 EOF
@@ -51,10 +55,18 @@ EOF
 prepare "$work/serial"
 runIn "$work/serial" demPimpleFoam
 prepare "$work/parallel"
-runIn "$work/parallel" decomposePar
-( cd "$work/parallel" && mpirun -np "$np" --oversubscribe demPimpleFoam -parallel > log.demPimpleFoam 2>&1 ) \
-    || { echo "FAIL: mpirun -np $np demPimpleFoam"; tail -25 "$work/parallel/log.demPimpleFoam"; exit 1; }
-runIn "$work/parallel" reconstructPar -latestTime
+if [ "$np" = restart ]; then
+    sed -i 's/^endTime .*/endTime         0.015;/' "$work/parallel/system/controlDict"
+    runIn "$work/parallel" demPimpleFoam
+    sed -i 's/^endTime .*/endTime         0.03;/; s/^startFrom .*/startFrom       latestTime;/' \
+        "$work/parallel/system/controlDict"
+    runIn "$work/parallel" demPimpleFoam
+else
+    runIn "$work/parallel" decomposePar
+    ( cd "$work/parallel" && mpirun -np "$np" --oversubscribe demPimpleFoam -parallel > log.demPimpleFoam 2>&1 ) \
+        || { echo "FAIL: mpirun -np $np demPimpleFoam"; tail -25 "$work/parallel/log.demPimpleFoam"; exit 1; }
+    runIn "$work/parallel" reconstructPar -latestTime
+fi
 
 "$DEM_PYTHON" - "$work/serial" "$work/parallel" "$np" "$kernel" <<'PY'
 import sys, os
@@ -78,9 +90,11 @@ a_p = read_internal_field(f"{sys.argv[2]}/0.03/alphac", 768)
 dx, dv = np.abs(x_s - x_p).max(), np.abs(v_s - v_p).max()
 dU, da = np.abs(U_s - U_p).max(), np.abs(a_s - a_p).max()
 print(f"{crossed} particles crossed the mid-height cut; liquid speed up to {np.abs(U_s).max():.2e} m/s")
-print(f"serial vs {sys.argv[3]} processors ({sys.argv[4]} kernel): max |dx| = {dx:.2e} m, |dv| = {dv:.2e} m/s, "
-      f"|dU| = {dU:.2e} m/s, |d alphac| = {da:.2e} (tolerance 1e-9)")
-ok = crossed > 0 and max(dx, dv, dU, da) < 1e-9 and np.abs(U_s).max() > 1e-6
+what = "uninterrupted vs restarted" if sys.argv[3] == "restart" else f"serial vs {sys.argv[3]} processors"
+print(f"{what} ({sys.argv[4]} kernel): max |dx| = {dx:.2e} m, |dv| = {dv:.2e} m/s, "
+      f"|dU| = {dU:.2e} m/s, |d alphac| = {da:.2e}")
+tol = 0.0 if sys.argv[3] == "restart" else 1e-9    # a restart is exact
+ok = crossed > 0 and max(dx, dv, dU, da) <= tol and np.abs(U_s).max() > 1e-6
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
 PY
