@@ -59,7 +59,7 @@ class Scenario:
     def __init__(self, name, what, d=5e-4, rho_p=2000.0, rho_f=1000.0, nu=1e-6, n=100,
                  region=((0.002, 0.03, 0.002), (0.018, 0.058, 0.018)), void="divided",
                  alpha_min=0.3, dt_fluid=1e-3, end=0.02, dem_dt=1e-4, cells=(4, 12, 4),
-                 box=(20, 60, 20), extra=None, expect_error=None, expect_log=None):
+                 box=(20, 60, 20), extra=None, expect_error=None, expect_log=None, outer=1):
         self.__dict__.update(locals())
         del self.__dict__["self"]
         self.dem_per_fluid = float("nan")   # measured: DEM steps per fluid step
@@ -102,6 +102,7 @@ class Scenario:
             return t
         edit("constant/demCloudProperties", cloud)
         edit("constant/transportProperties", lambda t: set_key(t, "nu", f"{self.nu:g}"))
+        edit("system/fvSolution", lambda t: set_key(t, "nOuterCorrectors", str(self.outer)))
         edit("system/controlDict", lambda t: set_key(set_key(set_key(
             t, "deltaT", f"{self.dt_fluid:g}"), "endTime", f"{self.end:g}"),
             "writeInterval", f"{self.end:g}"))
@@ -146,6 +147,9 @@ def scenarios():
                  d=3e-3, n=10, box=(10, 20, 10), cells=(20, 40, 20),
                  region=((0.001, 0.002, 0.001), (0.009, 0.018, 0.009)), alpha_min=0.05,
                  expect_error=r"needs cells larger than the particles"),
+        Scenario("pimpleOuterCorrectors", "the stiff suspension in PIMPLE mode (3 outer "
+                 "correctors; the exchange stays once per fluid step)", d=1e-3, n=1000,
+                 nu=1e-2, outer=3),
         Scenario("largeCouplingRatio", "a 10 ms fluid step over DEM steps of 3.7e-7 s",
                  dt_fluid=1e-2, dem_dt=1e-5, end=0.1),
         Scenario("refusedFluidStepNotMultiple", "fluidStepMultiple yes with deltaT 1e-3 s "
