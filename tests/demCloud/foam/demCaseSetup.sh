@@ -25,3 +25,10 @@ runParallel()
     ( cd "$d" && mpirun -np "$np" --oversubscribe "$@" -parallel > "log.$1" 2>&1 ) \
         || { echo "FAIL: mpirun -np $np $* in $d"; tail -25 "$d/log.$1"; exit 1; }
 }
+
+# Run an application in <dir> serially (np 1) or on np processors
+runOn()
+{
+    local d=$1 np=$2; shift 2
+    if [ "$np" -gt 1 ]; then runParallel "$d" "$np" "$@"; else runIn "$d" "$@"; fi
+}

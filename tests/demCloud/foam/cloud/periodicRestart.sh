@@ -13,9 +13,7 @@ np=${1:-1}
 work=$(mktemp -d "${TMPDIR:-/tmp}/demTest-periodicRestart-XXXXXX")
 trap '[ -n "${DEM_KEEP_TEST_CASES:-}" ] || rm -rf "$work"' EXIT
 
-run() {
-    if [ "$np" -gt 1 ]; then runParallel "$1" "$np" demParticleFoam; else runIn "$1" demParticleFoam; fi
-}
+run() { runOn "$1" "$np" demParticleFoam; }
 prepare() {
     local d=$1 endTime=$2
     cp -r "$DEM_PROJECT_DIR/tests/cases/demPeriodicBox" "$d"

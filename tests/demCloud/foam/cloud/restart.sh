@@ -11,10 +11,7 @@ np=${1:-1}
 work=$(mktemp -d "${TMPDIR:-/tmp}/demTest-restart-XXXXXX")
 trap '[ -n "${DEM_KEEP_TEST_CASES:-}" ] || rm -rf "$work"' EXIT
 
-run() {
-    local d=$1
-    if [ "$np" -gt 1 ]; then runParallel "$d" "$np" demParticleFoam; else runIn "$d" demParticleFoam; fi
-}
+run() { runOn "$1" "$np" demParticleFoam; }
 prepare() {
     local d=$1 endTime=$2
     demBoxCase "$d" "$endTime" 0.025
