@@ -226,6 +226,7 @@ void Foam::demFluidCoupling::exchange
 {
     locate(alphac);
     dtExchange_ = mesh_.time().deltaTValue();
+    if (!twoWay()) return;   // one-way: the fluid gets nothing back
 
     // the fluid's share of the drag with the particles' weights: the impulse
     // received over the step (explicit) and its linearised response to U
