@@ -62,6 +62,9 @@ TEST(demFluidCoupling, volumeAndMomentumAreConservedByBothKernels)
             IOobject("p", mesh.time().timeName(), mesh), mesh,
             dimensionedScalar("zero", sqr(dimVelocity), 0), "zeroGradient"
         );
+        // a pressure gradient, so that the pressure-gradient force and its
+        // reaction are exchanged too
+        p.primitiveFieldRef() = 20*mesh.C().component(2);
         volScalarField nu
         (
             IOobject("nu", mesh.time().timeName(), mesh), mesh,

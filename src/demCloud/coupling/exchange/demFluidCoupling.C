@@ -238,16 +238,24 @@ void Foam::demFluidCoupling::exchange
     // processor boundary (their drag and impulse came with the halo build)
     for (std::size_t i = 0; i < P.size(); ++i)
     {
-        if (!(P.dragCoeff[i] > 0)) continue;
         const scalar m = P.mass[i];
-        const scalar betaU = -m/dtExchange_*std::expm1(-P.dragCoeff[i]*dtExchange_/m);
-        const vector J(P.dragImpulse[i][0], P.dragImpulse[i][1], P.dragImpulse[i][2]);
+        const scalar beta = P.dragCoeff[i];
+        const scalar betaU = beta > 0 ? -m/dtExchange_*std::expm1(-beta*dtExchange_/m) : 0;
+        // what the particle received from the liquid over the step: the drag
+        // impulse and, with the pressure-gradient force, that force (held
+        // over the step); the liquid loses the same
+        vector F(P.dragImpulse[i][0], P.dragImpulse[i][1], P.dragImpulse[i][2]);
+        F /= dtExchange_;
+        if (pressureGradientForce_)
+        {
+            F += vector(P.fExt[i][0], P.fExt[i][1], P.fExt[i][2]);
+        }
         for (label k = voidFraction_.begin(i); k < voidFraction_.end(i); ++k)
         {
             const label c = voidFraction_.cell(k);
             const scalar w = voidFraction_.weight(k)/(rhoFluid_*V[c]);
             Kd_[c] += w*betaU;
-            Sd_[c] -= w*J/dtExchange_;
+            Sd_[c] -= w*F;
         }
     }
     forAll(Sd_, c)
@@ -313,7 +321,13 @@ void Foam::demFluidCoupling::setParticleForces
         const vector u(q[0], q[1], q[2]), gp(q[3], q[4], q[5]);
         const vector v(P.v[i][0], P.v[i][1], P.v[i][2]);
         const scalar d = 2*P.radius[i];
-        P.dragCoeff[i] = drag_.beta(d, q[6], mag(u - v), rhoFluid_, q[7]);
+        // the drag laws give the two-fluid coefficient, whose liquid
+        // equation has -alphac grad p; with the pressure-gradient force
+        // (and its reaction) the pair is that model, without it the liquid
+        // keeps the whole -grad p and the consistent force is beta/alphac
+        // (Zhou et al. 2010, J. Fluid Mech. 661, models A and B)
+        const scalar beta = drag_.beta(d, q[6], mag(u - v), rhoFluid_, q[7]);
+        P.dragCoeff[i] = pressureGradientForce_ ? beta : beta/q[6];
         P.uFluid[i] = dem::vec3(u.x(), u.y(), u.z());
         const scalar Vp = pi/6*pow3(d);
         const vector fp = pressureGradientForce_ ? -Vp*rhoFluid_*gp : vector::zero;
@@ -371,7 +385,11 @@ Foam::vector Foam::demFluidCoupling::particleDragTotal() const
     {
         if (P.ghost[i]) continue;
         const dem::vec3& J = P.dragImpulse[i];
-        f += vector(J[0], J[1], J[2]);
+        f += vector(J[0], J[1], J[2])/max(dtExchange_, VSMALL);
+        if (pressureGradientForce_)
+        {
+            f += vector(P.fExt[i][0], P.fExt[i][1], P.fExt[i][2]);
+        }
     }
-    return returnReduce(f, sumOp<vector>())/max(dtExchange_, VSMALL);
+    return returnReduce(f, sumOp<vector>());
 }

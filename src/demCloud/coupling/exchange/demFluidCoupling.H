@@ -19,6 +19,7 @@ Description
         kernelRadius    0.006;      // [m] > 0, gaussian only
         alphacMin       0.3;        // liquid fraction clipped to (0, 1)
         pressureGradientForce yes;  // -V_p rho grad(p) on the particles
+                                    // and its reaction on the liquid
         fluidTorque     no;         // yes: Stokes rotational drag
                                     // pi mu d^3 (curl(u)/2 - omega)
         rhoFluid        1000;       // [kg/m3], = fluidDensity (buoyancy)
@@ -31,6 +32,21 @@ Description
     twoWay  the liquid fraction alphac = 1 - C from the particles enters the
             fluid equations, and the cell-summed particle drag R enters the
             liquid momentum (Eq. 3 of the reference), semi-implicitly.
+
+    The liquid's momentum equation keeps the whole -grad p (Eq. 3 of the
+    reference: the pressure gradient is not weighted by alphac). The drag
+    laws give the two-fluid coefficient beta of the form with -alphac grad p
+    in the liquid (Ergun/Gidaspow, Di Felice). Two consistent pairs follow
+    (Zhou, Kuang, Chu, Yu 2010, J. Fluid Mech. 661, models A and B):
+      pressureGradientForce yes: the particles also get -V_p rho grad p and
+            the liquid loses it too, which turns its -grad p into
+            -alphac grad p (model A); the drag is beta (u - v);
+      pressureGradientForce no: the particles get the drag beta/alphac
+            (u - v) only (model B), besides the hydrostatic buoyancy of
+            fluidDensity.
+    Either way the momentum the particles receive is what the liquid loses;
+    a packed bed gives Ergun's pressure drop and a steadily settling
+    suspension's pressure difference carries its buoyant weight.
 
     Sequence of one fluid step t^n -> t^n+1 (demPimpleFoam):
       1. the DEM advances over the step with the drag beta (u - v) of every
@@ -141,8 +157,9 @@ public:
 
     //- Totals (conservation checks): solid volume of the cells, sum of the
     //  particle volumes, fluid sink (Kd U - Sd) rho V summed over the cells
-    //  for the given U, and the mean drag on the particles over the last
-    //  DEM advance, sum_i J_i/dt
+    //  for the given U, and the mean force the particles received from the
+    //  liquid over the last DEM advance, sum_i J_i/dt (+ the pressure-
+    //  gradient forces)
     scalar cellSolidVolume() const;
     scalar particleVolume() const;
     vector fluidSinkTotal(const volVectorField& U) const;
