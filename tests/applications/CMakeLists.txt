@@ -7,3 +7,8 @@ add_test(NAME demPimpleFoam.planeChannel.np4 COMMAND bash "${dir}/planeChannel.s
 set_tests_properties(demPimpleFoam.planeChannel.np4 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
 add_test(NAME demPimpleFoam.planeChannel.uniformAlphac COMMAND bash "${dir}/planeChannel.sh" 1 0.5)
 set_tests_properties(demPimpleFoam.planeChannel.uniformAlphac PROPERTIES LABELS case TIMEOUT 600)
+# tutorials/oscillatingPipe, shortened: particles through the cyclic ends, liquid-fraction
+# volume, drive reversal; serial and on the 4 bfcMesh sub-blocks
+dem_add_script_test(demPimpleFoam.oscillatingPipe.serial "${dir}/oscillatingPipe.sh" LABELS case TIMEOUT 300)
+add_test(NAME demPimpleFoam.oscillatingPipe.np4 COMMAND bash "${dir}/oscillatingPipe.sh" 4)
+set_tests_properties(demPimpleFoam.oscillatingPipe.np4 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 300)
