@@ -97,7 +97,9 @@ Foam::demFluidCoupling::demFluidCoupling(const fvMesh& mesh, demCloud& cloud)
         dimensionedVector("zero", dimVelocity/dimTime, Zero)
     ),
     nClipped_(0),
-    dtExchange_(0)
+    dtExchange_(0),
+    clock_(),
+    wallTime_(0)
 {
     const dictionary& d = cloud.dict().subDict("coupling");
     if (!(alphacMin_ > 0 && alphacMin_ < 1))
@@ -224,9 +226,14 @@ void Foam::demFluidCoupling::exchange
     volScalarField& alphac
 )
 {
+    const scalar t0 = clock_.elapsedTime();
     locate(alphac);
     dtExchange_ = mesh_.time().deltaTValue();
-    if (!twoWay()) return;   // one-way: the fluid gets nothing back
+    if (!twoWay())   // one-way: the fluid gets nothing back
+    {
+        wallTime_ += clock_.elapsedTime() - t0;
+        return;
+    }
 
     // the fluid's share of the drag with the particles' weights: the impulse
     // received over the step (explicit) and its linearised response to U
@@ -262,6 +269,7 @@ void Foam::demFluidCoupling::exchange
     {
         Sd_[c] += Kd_[c]*U[c];
     }
+    wallTime_ += clock_.elapsedTime() - t0;
 }
 
 
@@ -272,6 +280,7 @@ void Foam::demFluidCoupling::setParticleForces
     const volScalarField& nu
 )
 {
+    const scalar t0 = clock_.elapsedTime();
     dem::demParticles& P = cloud_.system().particles();
     const scalar pi = constant::mathematical::pi;
     // grad p only where the pressure-gradient force is asked for
@@ -339,6 +348,7 @@ void Foam::demFluidCoupling::setParticleForces
             P.omegaFluid[i] = 0.5*dem::vec3(q[8], q[9], q[10]);
         }
     }
+    wallTime_ += clock_.elapsedTime() - t0;
 }
 
 

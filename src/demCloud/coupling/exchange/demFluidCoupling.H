@@ -79,6 +79,7 @@ SourceFiles
 #include "demVoidFraction.H"
 #include "volFields.H"
 #include "fvMatrices.H"
+#include "clockTime.H"
 
 namespace Foam
 {
@@ -113,6 +114,10 @@ private:
 
     //- Fluid step of the last DEM advance (0 before the first)
     scalar dtExchange_;
+
+    //- Wall time spent in the exchange (locating, kernels, forces, sink)
+    clockTime clock_;
+    scalar wallTime_;
 
     //- Locate the particles and set alphaParticles_ (and alphac if twoWay)
     void locate(volScalarField& alphac);
@@ -166,6 +171,9 @@ public:
     vector particleDragTotal() const;
 
     label nClipped() const { return nClipped_; }
+
+    //- Wall time spent in exchange() and setParticleForces() so far [s]
+    scalar wallTime() const { return wallTime_; }
 };
 
 } // End namespace Foam

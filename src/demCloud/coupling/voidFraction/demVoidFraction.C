@@ -175,11 +175,23 @@ void Foam::demVoidFraction::update
     std::vector<scalar> sum(N, 0);
     std::vector<bool> publish(N, false);
     std::vector<label> centre(N, -1);
+    // the cell of the last update is tried first: particles move less than
+    // a cell per fluid step, and the tree search costs far more than a test
+    std::unordered_map<dem::particleId, label> lastCell;
+    lastCell.swap(lastCell_);
+    lastCell_.reserve(N);
+    auto findCell = [&](const point& y, const label guess)
+    {
+        return guess >= 0 && mesh_.pointInCell(y, guess, polyMesh::CELL_TETS)
+            ? guess : mesh_.findCell(y, polyMesh::CELL_TETS);
+    };
     for (std::size_t i = 0; i < N; ++i)
     {
         const point x = located(P.x[i]);
-        const label c0 = mesh_.findCell(x, polyMesh::CELL_TETS);
+        const auto last = lastCell.find(P.id[i]);
+        const label c0 = findCell(x, last == lastCell.end() ? -1 : last->second);
         centre[i] = c0;
+        if (c0 >= 0 && !P.ghost[i]) lastCell_.emplace(P.id[i], c0);
         if (!P.ghost[i] && c0 < 0)
         {
             FatalErrorInFunction
@@ -226,7 +238,7 @@ void Foam::demVoidFraction::update
             {
                 const point xs =
                     located(P.x[i] + P.radius[i]*dem::vec3(o.x(), o.y(), o.z()));
-                const label c = o == vector::zero ? c0 : mesh_.findCell(xs, polyMesh::CELL_TETS);
+                const label c = o == vector::zero ? c0 : findCell(xs, c0);
                 if (c < 0) continue;
                 label k = first;
                 while (k < cell_.size() && cell_[k] != c) ++k;

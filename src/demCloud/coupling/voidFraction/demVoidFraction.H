@@ -40,6 +40,8 @@ SourceFiles
 #include "fvMesh.H"
 #include "DynamicList.H"
 #include "HashSet.H"
+
+#include <unordered_map>
 #include "demParticles.H"
 #include "demNeighbourSearch.H"
 
@@ -65,6 +67,9 @@ private:
 
     //- Gaussian kernel radius [m] (gaussian only)
     scalar kernelRadius_;
+
+    //- Cell of each own particle at the last update (first guess)
+    std::unordered_map<dem::particleId, label> lastCell_;
 
     //- Work lists of the gaussian search
     DynamicList<label> front_;
