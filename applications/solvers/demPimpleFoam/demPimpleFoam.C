@@ -114,6 +114,8 @@ int main(int argc, char *argv[])
         if (cloudPtr.valid() && runTime.writeTime())
         {
             cloudPtr->write();
+            Info<< "demFluidCoupling: exchange wall time " << coupling->wallTime()
+                << " s of " << runTime.elapsedClockTime() << " s" << endl;
         }
 
         runTime.printExecutionTime(Info);

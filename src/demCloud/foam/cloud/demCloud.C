@@ -427,13 +427,8 @@ Foam::demParticleColumns Foam::demCloud::columns(bool withState) const
 
 void Foam::demCloud::write()
 {
-    // Between rebuilds a particle may be up to half a skin outside its
-    // processor's cells: migrate now, so that each processor writes its own
-    if (exchange_)
-    {
-        exchange_->rebuild(*system_);
-        system_->rebuildLists();
-    }
+    // evolve() ends with redistribute(): every processor holds the
+    // particles of its own cells
     writeDemCloud(mesh_, cloudName_, columns());
 
     const Time& time = mesh_.time();
