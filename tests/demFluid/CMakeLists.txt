@@ -4,3 +4,4 @@ add_test(NAME demOscillatingPressureGradient.reversalTimes COMMAND bash "${dir}/
 set_tests_properties(demOscillatingPressureGradient.reversalTimes PROPERTIES LABELS case TIMEOUT 600)
 add_test(NAME demOscillatingPressureGradient.reversalTimes.np2 COMMAND bash "${dir}/oscillatingChannel.sh" 2)
 set_tests_properties(demOscillatingPressureGradient.reversalTimes.np2 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
+dem_add_gtest(demFluidTests LABELS case)
