@@ -211,12 +211,7 @@ if test:
               (f'fixed bed: largest particle displacement below d/10 ({1e6*r["disp"]:.1f} um)',
                r['disp'] < d / 10),
               (f'porosity of a random packing, in (0.36, 0.46): {r["eps"]:.4f}', 0.36 < r['eps'] < 0.46)]
-    ok = True
-    for what, good in checks:
-        print(('ok   ' if good else 'FAIL ') + what)
-        ok = ok and good
-    print('PASS' if ok else 'FAIL')
-    sys.exit(0 if ok else 1)
+    vc.finish(checks)
 
 with open(os.path.join(vc.here, 'ergunBed.md'), 'w') as f:
     f.write('# Fixed packed bed: pressure drop against Ergun\n\n')

@@ -149,12 +149,7 @@ if test:
                 f'{max(abs(r["balance"]) for r in rows):.1e}', all(abs(r['balance']) < 0.01 for r in rows)),
                ('solid volume of alphac = particle volume within 1e-9: max '
                 f'{max(abs(r["eVol"]) for r in rows):.1e}', all(abs(r['eVol']) < 1e-9 for r in rows))]
-    ok = True
-    for what, good in checks:
-        print(('ok   ' if good else 'FAIL ') + what)
-        ok = ok and good
-    print('PASS' if ok else 'FAIL')
-    sys.exit(0 if ok else 1)
+    vc.finish(checks)
 
 with open(os.path.join(vc.here, 'settlingSuspension.md'), 'w') as f:
     f.write('# Settling suspension in a closed box: pressure difference against buoyant weight\n\n')

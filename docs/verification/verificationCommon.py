@@ -75,3 +75,13 @@ def set_entry(path, key, value):
 def order(e0, e1, h0, h1):
     """Observed order between two errors at sizes h0 > h1."""
     return np.log(e0 / e1) / np.log(h0 / h1)
+
+
+def finish(checks):
+    """Print each (what, good) check and exit 0 when all hold (the CTest versions)."""
+    ok = True
+    for what, good in checks:
+        print(('ok   ' if good else 'FAIL ') + what)
+        ok = ok and good
+    print('PASS' if ok else 'FAIL')
+    sys.exit(0 if ok else 1)

@@ -26,38 +26,9 @@ namespace fv
 
 void Foam::fv::demOscillatingPressureGradient::readCoeffs()
 {
-    coeffs_.readEntry("fields", fieldNames_);
-    if (fieldNames_.size() != 1)
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "Keyword 'fields' of " << name_ << " must name exactly one "
-            << "velocity field, e.g. (U); got " << fieldNames_
-            << exit(FatalIOError);
-    }
-    applied_.setSize(fieldNames_.size(), false);
-
-    direction_ = coeffs_.get<vector>("direction");
-    if (mag(direction_) < VSMALL)
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "Keyword 'direction' of " << name_ << " is a zero vector"
-            << exit(FatalIOError);
-    }
-    direction_ /= mag(direction_);
-
-    gradient_ = coeffs_.get<scalar>("gradient");
-    switchVelocity_ = coeffs_.get<scalar>("switchVelocity");
-    for (const auto& kv : {std::make_pair("gradient", gradient_),
-                           std::make_pair("switchVelocity", switchVelocity_)})
-    {
-        if (!(kv.second > 0))
-        {
-            FatalIOErrorInFunction(coeffs_)
-                << "Keyword '" << kv.first << "' of " << name_ << " = "
-                << kv.second << " is out of range: allowed range (0, inf)"
-                << exit(FatalIOError);
-        }
-    }
+    readDriveCoeffs();
+    gradient_ = readPositive("gradient");
+    switchVelocity_ = readPositive("switchVelocity");
 
     probeLocation_ = coeffs_.get<point>("probeLocation");
     probeCell_ = mesh_.findCell(probeLocation_);
@@ -159,8 +130,7 @@ Foam::fv::demOscillatingPressureGradient::demOscillatingPressureGradient
     const fvMesh& mesh
 )
 :
-    cellSetOption(sourceName, modelType, dict, mesh),
-    direction_(Zero),
+    demUniformPressureGradient(sourceName, modelType, dict, mesh),
     gradient_(0),
     probeLocation_(Zero),
     switchVelocity_(0),
@@ -198,44 +168,13 @@ Foam::fv::demOscillatingPressureGradient::demOscillatingPressureGradient
 }
 
 
-void Foam::fv::demOscillatingPressureGradient::addSup
+Foam::vector Foam::fv::demOscillatingPressureGradient::drive
 (
-    fvMatrix<vector>& eqn,
-    const label fieldi
+    const volVectorField& U
 )
 {
-    checkSwitch(eqn.psi());
-
-    volVectorField::Internal Su
-    (
-        IOobject
-        (
-            name_ + fieldNames_[fieldi] + "Sup",
-            mesh_.time().timeName(),
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE
-        ),
-        mesh_,
-        dimensionedVector(eqn.dimensions()/dimVolume, Zero)
-    );
-    const vector s = sign_*gradient_*direction_;
-    for (const label celli : cells_)
-    {
-        Su[celli] = s;
-    }
-    eqn += Su;
-}
-
-
-void Foam::fv::demOscillatingPressureGradient::addSup
-(
-    const volScalarField&,
-    fvMatrix<vector>& eqn,
-    const label fieldi
-)
-{
-    addSup(eqn, fieldi);
+    checkSwitch(U);
+    return sign_*gradient_*direction_;
 }
 
 

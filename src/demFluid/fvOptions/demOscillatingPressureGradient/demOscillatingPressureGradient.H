@@ -46,7 +46,7 @@ SourceFiles
 #ifndef demOscillatingPressureGradient_H
 #define demOscillatingPressureGradient_H
 
-#include "cellSetOption.H"
+#include "demUniformPressureGradient.H"
 #include "OFstream.H"
 #include "autoPtr.H"
 
@@ -57,11 +57,10 @@ namespace fv
 
 class demOscillatingPressureGradient
 :
-    public cellSetOption
+    public demUniformPressureGradient
 {
     // Private data
 
-        vector direction_;
         scalar gradient_;
         point probeLocation_;
         scalar switchVelocity_;
@@ -94,6 +93,9 @@ class demOscillatingPressureGradient
 
         void writeProps() const;
 
+        //- The signed gradient of this step (reversed first if due)
+        virtual vector drive(const volVectorField& U);
+
 
 public:
 
@@ -125,17 +127,6 @@ public:
 
         scalar sign() const { return sign_; }
         label nSwitches() const { return nSwitches_; }
-
-        //- Source for the U equation
-        virtual void addSup(fvMatrix<vector>& eqn, const label fieldi);
-
-        //- Source for the fraction-weighted U equation: the same, unweighted
-        virtual void addSup
-        (
-            const volScalarField& rho,
-            fvMatrix<vector>& eqn,
-            const label fieldi
-        );
 
         //- Writes the state at write times
         virtual void correct(volVectorField& U);

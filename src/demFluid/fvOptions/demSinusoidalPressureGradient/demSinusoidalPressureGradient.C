@@ -4,7 +4,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demSinusoidalPressureGradient.H"
-#include "fvMatrices.H"
 #include "mathematicalConstants.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -25,38 +24,9 @@ namespace fv
 
 void Foam::fv::demSinusoidalPressureGradient::readCoeffs()
 {
-    coeffs_.readEntry("fields", fieldNames_);
-    if (fieldNames_.size() != 1)
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "Keyword 'fields' of " << name_ << " must name exactly one "
-            << "velocity field, e.g. (U); got " << fieldNames_
-            << exit(FatalIOError);
-    }
-    applied_.setSize(fieldNames_.size(), false);
-
-    direction_ = coeffs_.get<vector>("direction");
-    if (mag(direction_) < VSMALL)
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "Keyword 'direction' of " << name_ << " is a zero vector"
-            << exit(FatalIOError);
-    }
-    direction_ /= mag(direction_);
-
-    amplitude_ = coeffs_.get<scalar>("amplitude");
-    frequency_ = coeffs_.get<scalar>("frequency");
-    for (const auto& kv : {std::make_pair("amplitude", amplitude_),
-                           std::make_pair("frequency", frequency_)})
-    {
-        if (!(kv.second > 0))
-        {
-            FatalIOErrorInFunction(coeffs_)
-                << "Keyword '" << kv.first << "' of " << name_ << " = "
-                << kv.second << " is out of range: allowed range (0, inf)"
-                << exit(FatalIOError);
-        }
-    }
+    readDriveCoeffs();
+    amplitude_ = readPositive("amplitude");
+    frequency_ = readPositive("frequency");
     phase_ = coeffs_.getOrDefault<scalar>("phase", 0);
 }
 
@@ -69,8 +39,7 @@ Foam::fv::demSinusoidalPressureGradient::demSinusoidalPressureGradient
     const fvMesh& mesh
 )
 :
-    cellSetOption(sourceName, modelType, dict, mesh),
-    direction_(Zero),
+    demUniformPressureGradient(sourceName, modelType, dict, mesh),
     amplitude_(0),
     frequency_(0),
     phase_(0)
@@ -92,42 +61,12 @@ Foam::vector Foam::fv::demSinusoidalPressureGradient::gradient
 }
 
 
-void Foam::fv::demSinusoidalPressureGradient::addSup
+Foam::vector Foam::fv::demSinusoidalPressureGradient::drive
 (
-    fvMatrix<vector>& eqn,
-    const label fieldi
+    const volVectorField&
 )
 {
-    volVectorField::Internal Su
-    (
-        IOobject
-        (
-            name_ + fieldNames_[fieldi] + "Sup",
-            mesh_.time().timeName(),
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE
-        ),
-        mesh_,
-        dimensionedVector(eqn.dimensions()/dimVolume, Zero)
-    );
-    const vector s = gradient(mesh_.time().value());
-    for (const label celli : cells_)
-    {
-        Su[celli] = s;
-    }
-    eqn += Su;
-}
-
-
-void Foam::fv::demSinusoidalPressureGradient::addSup
-(
-    const volScalarField&,
-    fvMatrix<vector>& eqn,
-    const label fieldi
-)
-{
-    addSup(eqn, fieldi);
+    return gradient(mesh_.time().value());
 }
 
 

@@ -39,7 +39,7 @@ SourceFiles
 #ifndef demSinusoidalPressureGradient_H
 #define demSinusoidalPressureGradient_H
 
-#include "cellSetOption.H"
+#include "demUniformPressureGradient.H"
 
 namespace Foam
 {
@@ -48,11 +48,10 @@ namespace fv
 
 class demSinusoidalPressureGradient
 :
-    public cellSetOption
+    public demUniformPressureGradient
 {
     // Private data
 
-        vector direction_;
         scalar amplitude_;
         scalar frequency_;
         scalar phase_;
@@ -61,6 +60,9 @@ class demSinusoidalPressureGradient
     // Private Member Functions
 
         void readCoeffs();
+
+        //- The gradient at the time of the step being solved
+        virtual vector drive(const volVectorField& U);
 
 
 public:
@@ -93,17 +95,6 @@ public:
 
         //- The kinematic pressure gradient (source per unit volume) at time t
         vector gradient(const scalar t) const;
-
-        //- Source for the U equation
-        virtual void addSup(fvMatrix<vector>& eqn, const label fieldi);
-
-        //- Source for the fraction-weighted U equation: the same, unweighted
-        virtual void addSup
-        (
-            const volScalarField& rho,
-            fvMatrix<vector>& eqn,
-            const label fieldi
-        );
 
         virtual bool read(const dictionary& dict);
 };
