@@ -170,8 +170,6 @@ public:
     vector fluidSinkTotal(const volVectorField& U) const;
     vector particleDragTotal() const;
 
-    label nClipped() const { return nClipped_; }
-
     //- Wall time spent in exchange() and setParticleForces() so far [s]
     scalar wallTime() const { return wallTime_; }
 };

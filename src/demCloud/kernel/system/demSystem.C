@@ -771,26 +771,25 @@ inline double kickFactor(double h, double m, double beta)
     return beta > 0 ? -std::expm1(-beta*h/m)/beta : h/m;
 }
 
+// k (f + beta (u - v)) with the factor k of this particle's half kick
 inline Foam::dem::vec3 kick
 (
-    const Foam::dem::demParticles& P, std::size_t i, double h
+    const Foam::dem::demParticles& P, std::size_t i, double k
 )
 {
-    const double beta = P.dragCoeff[i];
-    const double k = kickFactor(h, P.mass[i], beta);
-    return beta > 0 ? Foam::dem::vec3(k*(P.f[i] + beta*(P.uFluid[i] - P.v[i]))) : Foam::dem::vec3(k*P.f[i]);
+    return P.dragCoeff[i] > 0
+      ? Foam::dem::vec3(k*(P.f[i] + P.dragCoeff[i]*(P.uFluid[i] - P.v[i])))
+      : Foam::dem::vec3(k*P.f[i]);
 }
 
 // the same for the spin with the fluid torque beta_r (omegaFluid - omega)
 inline Foam::dem::vec3 spinKick
 (
-    const Foam::dem::demParticles& P, std::size_t i, double h
+    const Foam::dem::demParticles& P, std::size_t i, double k
 )
 {
-    const double beta = P.rotDragCoeff[i];
-    const double k = kickFactor(h, P.inertia[i], beta);
-    return beta > 0
-      ? Foam::dem::vec3(k*(P.torque[i] + beta*(P.omegaFluid[i] - P.omega[i])))
+    return P.rotDragCoeff[i] > 0
+      ? Foam::dem::vec3(k*(P.torque[i] + P.rotDragCoeff[i]*(P.omegaFluid[i] - P.omega[i])))
       : Foam::dem::vec3(k*P.torque[i]);
 }
 
@@ -816,8 +815,11 @@ void Foam::dem::demSystem::substep()
             wEnd_[i] = P.omega[i];
             continue;
         }
-        const vec3 dv = kick(P, i, h);
-        const vec3 dw = spinKick(P, i, h);
+        // one factor per particle for the kick and the prediction
+        const double kv = kickFactor(h, P.mass[i], P.dragCoeff[i]);
+        const double kw = kickFactor(h, P.inertia[i], P.rotDragCoeff[i]);
+        const vec3 dv = kick(P, i, kv);
+        const vec3 dw = spinKick(P, i, kw);
         P.v[i] += dv;
         P.omega[i] += dw;
         if (P.dragCoeff[i] > 0)
@@ -825,13 +827,13 @@ void Foam::dem::demSystem::substep()
             // the drag's share of the kick; the prediction from the
             // half-kicked velocity (a stiff particle does not overshoot)
             P.dragImpulse[i] += P.mass[i]*dv - h*P.f[i];
-            vEnd_[i] = P.v[i] + kick(P, i, h);
+            vEnd_[i] = P.v[i] + kick(P, i, kv);
         }
         else
         {
             vEnd_[i] = P.v[i] + dv;
         }
-        wEnd_[i] = P.rotDragCoeff[i] > 0 ? vec3(P.omega[i] + spinKick(P, i, h)) : vec3(P.omega[i] + dw);
+        wEnd_[i] = P.rotDragCoeff[i] > 0 ? vec3(P.omega[i] + spinKick(P, i, kw)) : vec3(P.omega[i] + dw);
         const vec3 dx = dt*P.v[i];
         const double r = P.radius[i];
         if (std::isgreater(dx.squaredNorm(), r*r))
@@ -878,8 +880,8 @@ void Foam::dem::demSystem::substep()
         // the same expression as on the owner gives bit-identical dashpots
         for (std::size_t i = 0; i < M; ++i)
         {
-            vEnd_[i] = P.v[i] + kick(P, i, h);
-            wEnd_[i] = P.omega[i] + spinKick(P, i, h);
+            vEnd_[i] = P.v[i] + kick(P, i, kickFactor(h, P.mass[i], P.dragCoeff[i]));
+            wEnd_[i] = P.omega[i] + spinKick(P, i, kickFactor(h, P.inertia[i], P.rotDragCoeff[i]));
         }
     }
     computeForces(dt);
@@ -888,13 +890,13 @@ void Foam::dem::demSystem::substep()
     for (std::size_t i = 0; i < Nend; ++i)
     {
         if (P.ghost[i]) continue;
-        const vec3 dv = kick(P, i, h);
+        const vec3 dv = kick(P, i, kickFactor(h, P.mass[i], P.dragCoeff[i]));
         if (P.dragCoeff[i] > 0)
         {
             P.dragImpulse[i] += P.mass[i]*dv - h*P.f[i];
         }
         P.v[i] += dv;
-        P.omega[i] += spinKick(P, i, h);
+        P.omega[i] += spinKick(P, i, kickFactor(h, P.inertia[i], P.rotDragCoeff[i]));
         if (settings_.checkFinite)
         {
             bad = bad || !std::isfinite(P.v[i].squaredNorm() + P.omega[i].squaredNorm()

@@ -183,9 +183,6 @@ public:
     //  the lists at the next build (which this requests)
     void importHistory(particleId id, const std::vector<historyRecord>& records);
 
-    //- Rebuild the neighbour and wall lists now
-    void rebuildLists() { rebuild(); }
-
     //- Hand every particle to the processor that owns its position (through
     //  the exchange, if any), wrap periodic positions and rebuild the lists:
     //  after it each particle lies in its own processor's part of the mesh
