@@ -24,6 +24,22 @@ double seconds(clk::time_point t0)
     return std::chrono::duration<double>(clk::now() - t0).count();
 }
 
+// every result of one case gets the run's wall time, steps and step
+std::vector<Foam::dem::verification::result> stamped
+(
+    std::vector<Foam::dem::verification::result> out,
+    double secs, long steps, double dt
+)
+{
+    for (auto& q : out)
+    {
+        q.seconds = secs;
+        q.steps = steps;
+        q.dt = dt;
+    }
+    return out;
+}
+
 double rel(double a, double b)
 {
     return std::abs(a - b)/std::max(std::abs(b), 1e-300);
@@ -146,13 +162,7 @@ std::vector<result> impact(contactModelType m, double e, double dtFraction, bool
     out[1].measured = g.tEnd - g.tStart;
     out[1].analytic = tc;
     out[1].error = rel(out[1].measured, tc);
-    for (auto& o : out)
-    {
-        o.seconds = secs;
-        o.steps = n;
-        o.dt = dt;
-    }
-    return out;
+    return stamped(out, secs, n, dt);
 }
 } // namespace
 
@@ -229,13 +239,7 @@ Foam::dem::verification::obliqueImpactWall(double ratio, double mu, double dtFra
     out[1].measured = w1;
     out[1].analytic = wAn;
     out[1].error = std::abs(w1 - wAn)/std::max(std::abs(wAn), vn/r);
-    for (auto& q : out)
-    {
-        q.seconds = secs;
-        q.steps = n;
-        q.dt = dt;
-    }
-    return out;
+    return stamped(out, secs, n, dt);
 }
 
 std::vector<Foam::dem::verification::result>
@@ -283,10 +287,7 @@ Foam::dem::verification::restingColumn(int nPart, double dtFraction)
     out[0].measured = meas;
     out[0].analytic = an;
     out[0].error = worst;
-    out[0].seconds = secs;
-    out[0].steps = n;
-    out[0].dt = dt;
-    return out;
+    return stamped(out, secs, n, dt);
 }
 
 std::vector<Foam::dem::verification::result>
@@ -356,19 +357,11 @@ Foam::dem::verification::incline(double alphaDeg, double mu, double dtFraction)
     out[0].error = rel(out[0].measured, out[0].analytic);
     // slip velocity at the contact point relative to the particle speed
     const double slip = P.v[0][0] - r*P.omega[0][1];
-    const double slipAn = rolls ? 0 : (g*std::sin(a)*Tn - acc*Tn) + (acc*Tn - 2.5*mu*g*std::cos(a)*Tn) - (g*std::sin(a) - acc)*Tn;
     out[1].name = "slipVelocity";
     out[1].measured = slip;
     out[1].analytic = rolls ? 0 : (acc - 2.5*mu*g*std::cos(a))*Tn;
-    (void)slipAn;
     out[1].error = std::abs(slip - out[1].analytic)/std::max(std::abs(acc*Tn), 1e-300);
-    for (auto& q : out)
-    {
-        q.seconds = secs;
-        q.steps = n;
-        q.dt = dt;
-    }
-    return out;
+    return stamped(out, secs, n, dt);
 }
 
 std::vector<Foam::dem::verification::result>
