@@ -114,8 +114,7 @@ int main(int argc, char *argv[])
         if (cloudPtr.valid() && runTime.writeTime())
         {
             cloudPtr->write();
-            Info<< "demFluidCoupling: exchange wall time " << coupling->wallTime()
-                << " s of " << runTime.elapsedClockTime() << " s" << endl;
+            coupling->report(runTime);
         }
 
         runTime.printExecutionTime(Info);

@@ -97,6 +97,8 @@ Foam::demFluidCoupling::demFluidCoupling(const fvMesh& mesh, demCloud& cloud)
         dimensionedVector("zero", dimVelocity/dimTime, Zero)
     ),
     nClipped_(0),
+    nClipSteps_(0),
+    maxClipped_(0),
     dtExchange_(0),
     clock_(),
     wallTime_(0)
@@ -194,11 +196,18 @@ void Foam::demFluidCoupling::locate(volScalarField& alphac)
     reduce(clipped, sumOp<label>());
     if (clipped)
     {
+        // warned once; the running totals go to the write-time report
+        if (nClipSteps_ == 0)
+        {
+            WarningInFunction
+                << clipped << " cells with a liquid fraction below alphacMin "
+                << alphacMin_ << " clipped at time " << mesh_.time().timeName()
+                << "; later clippings are counted in the 'demFluidCoupling:'"
+                << " line at write times" << endl;
+        }
         nClipped_ += clipped;
-        WarningInFunction
-            << clipped << " cells with a liquid fraction below alphacMin "
-            << alphacMin_ << " clipped at time " << mesh_.time().timeName()
-            << " (" << nClipped_ << " so far)" << endl;
+        ++nClipSteps_;
+        maxClipped_ = max(maxClipped_, clipped);
     }
     if (twoWay())
     {
@@ -402,4 +411,14 @@ Foam::vector Foam::demFluidCoupling::particleDragTotal() const
         }
     }
     return returnReduce(f, sumOp<vector>());
+}
+
+
+void Foam::demFluidCoupling::report(const Time& runTime) const
+{
+    Info<< "demFluidCoupling: exchange wall time " << wallTime_ << " s of "
+        << runTime.elapsedClockTime() << " s; liquid fraction clipped to "
+        << "alphacMin " << alphacMin_ << " in " << nClipped_ << " cells at "
+        << nClipSteps_ << " steps so far (at most " << maxClipped_
+        << " at once)" << endl;
 }

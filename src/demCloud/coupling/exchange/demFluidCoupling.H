@@ -109,8 +109,10 @@ private:
     volScalarField::Internal Kd_;
     volVectorField::Internal Sd_;
 
-    //- Cells clipped to alphacMin so far
+    //- Clipping to alphacMin so far: cell-steps, steps, most cells at once
     label nClipped_;
+    label nClipSteps_;
+    label maxClipped_;
 
     //- Fluid step of the last DEM advance (0 before the first)
     scalar dtExchange_;
@@ -172,6 +174,9 @@ public:
 
     //- Wall time spent in exchange() and setParticleForces() so far [s]
     scalar wallTime() const { return wallTime_; }
+
+    //- Log line for write times: exchange wall time and clipping so far
+    void report(const Time& runTime) const;
 };
 
 } // End namespace Foam

@@ -217,13 +217,15 @@ def run(sc, keep=False):
             problems.append(f"liquid {umax:.3g} m/s faster than the particles {vmax:.3g} m/s")
         steps = re.findall(r"demCloud: time [^,]*, steps (\d+),", log)
         sc.dem_per_fluid = int(steps[-1]) / round(sc.end / sc.dt_fluid) if steps else float("nan")
-        clipped = re.findall(r"(\d+) cells with a liquid fraction below alphacMin", log)
+        clipped = re.findall(r"clipped to alphacMin \S+ in (\d+) cells at (\d+) steps so far "
+                             r"\(at most (\d+) at once\)", log)
         if sc.expect_log and sc.expect_log not in log:
             problems.append(f"no '{sc.expect_log}' warning in the log")
         text = (f"bounded: max particle speed {speed:.3g} m/s (slip bound {bound:.3g}), "
                 f"max liquid speed {umax:.3g} m/s")
-        if clipped:
-            text += f"; alphacMin clipping warned at {len(clipped)} steps (up to {max(map(int, clipped))} cells)"
+        if clipped and int(clipped[-1][1]) > 0:
+            n, steps, most = clipped[-1]
+            text += f"; clipped to alphacMin at {steps} steps (up to {most} cells)"
         if problems:
             return False, text + "; " + "; ".join(problems), wall
         return True, text, wall
