@@ -55,8 +55,9 @@ TEST(DemSpecies, RejectsImpossibleValues)
     expectParamError(bad([](speciesParams& s) { s.density = 0; }), "density", "> 0");
     expectParamError(bad([](speciesParams& s) { s.youngsModulus = -5; }), "youngsModulus", "> 0");
     expectParamError(bad([](speciesParams& s) { s.kn = 0.0; }), "kn", "> 0");
-    expectParamError(bad([](speciesParams& s) { s.restitution = 0; }), "restitution", "(0, 1]");
-    expectParamError(bad([](speciesParams& s) { s.restitution = 1.01; }), "restitution", "(0, 1]");
+    expectParamError(bad([](speciesParams& s) { s.restitution = -0.1; }), "restitution", "[0, 1]");
+    expectParamError(bad([](speciesParams& s) { s.rollingFriction = -0.1; }), "rollingFriction", ">= 0");
+    expectParamError(bad([](speciesParams& s) { s.restitution = 1.01; }), "restitution", "[0, 1]");
     expectParamError(bad([](speciesParams& s) { s.poissonRatio = 0.5; }), "poissonRatio", "(-1, 0.5)");
     expectParamError(bad([](speciesParams& s) { s.poissonRatio = -1; }), "poissonRatio", "(-1, 0.5)");
     expectParamError(bad([](speciesParams& s) { s.friction = -0.1; }), "friction", ">= 0");
@@ -64,9 +65,83 @@ TEST(DemSpecies, RejectsImpossibleValues)
     expectParamError(bad([](speciesParams& s) { s.diameterMin = 0.02; }), "diameterMin", "(0, diameter]");
 
     wallMaterial w = steel();
-    w.restitution = 0;
+    w.restitution = -1;
     demSpeciesTable t;
-    expectParamError([&]() { t.addWallMaterial(w); }, "restitution", "(0, 1]");
+    expectParamError([&]() { t.addWallMaterial(w); }, "restitution", "[0, 1]");
+    contactOptions o;
+    o.rollingDampingRatio = -1;
+    expectParamError([&]() { t.setContactOptions(o); }, "rollingDampingRatio", "[0, inf)");
+    expectParamError([]() { rollingModelFromName("cone"); }, "rollingModel",
+        "none | constantTorque | epsd");
+    expectParamError([]() { wallPairRuleFromName("max"); }, "wallPairRule", "wall | species | mean");
+}
+
+TEST(DemSpecies, RigidWallIsTheExactLimitOfAStiffWall)
+{
+    speciesParams s = glass();
+    wallMaterial rigid = steel();
+    rigid.rigid = true;
+    rigid.youngsModulus = 0;        // not needed: not read
+    wallMaterial stiff = steel();
+    stiff.youngsModulus = 1e20;
+    demSpeciesTable t;
+    t.addSpecies(s);
+    t.addWallMaterial(rigid);
+    t.addWallMaterial(stiff);
+    t.build();
+    const double nu = s.poissonRatio, E = s.youngsModulus, G = E/(2*(1 + nu));
+    EXPECT_DOUBLE_EQ(t.wallPair(0, 0).Estar, E/(1 - nu*nu));
+    EXPECT_DOUBLE_EQ(t.wallPair(0, 0).Gstar, G/(2 - nu));
+    EXPECT_NEAR(t.wallPair(1, 0).Estar, t.wallPair(0, 0).Estar, 1e-9*t.wallPair(0, 0).Estar);
+    EXPECT_NEAR(t.wallPair(1, 0).kn, t.wallPair(0, 0).kn, 1e-9*t.wallPair(0, 0).kn);
+}
+
+TEST(DemSpecies, WallPairRuleChoosesRestitutionFrictionAndRolling)
+{
+    speciesParams s = glass();
+    s.restitution = 0.5;
+    s.friction = 0.2;
+    s.rollingFriction = 0.1;
+    wallMaterial w = steel();
+    w.restitution = 0.9;
+    w.friction = 0.6;
+    w.rollingFriction = 0.3;
+    auto pairWith = [&](wallPairRule r)
+    {
+        demSpeciesTable t;
+        contactOptions o;
+        o.wallRule = r;
+        o.rolling = rollingModelType::epsd;
+        t.setContactOptions(o);
+        t.addSpecies(s);
+        t.addWallMaterial(w);
+        t.build();
+        EXPECT_NE(t.summary().find("wallPairRule " + wallPairRuleName(r)), std::string::npos);
+        return t.wallPair(0, 0);
+    };
+    const pairParams pw = pairWith(wallPairRule::wall);
+    EXPECT_EQ(pw.e, 0.9); EXPECT_EQ(pw.mu, 0.6); EXPECT_EQ(pw.muR, 0.3);
+    const pairParams ps = pairWith(wallPairRule::species);
+    EXPECT_EQ(ps.e, 0.5); EXPECT_EQ(ps.mu, 0.2); EXPECT_EQ(ps.muR, 0.1);
+    const pairParams pm = pairWith(wallPairRule::mean);
+    EXPECT_DOUBLE_EQ(pm.e, 0.7); EXPECT_DOUBLE_EQ(pm.mu, 0.4); EXPECT_DOUBLE_EQ(pm.muR, 0.2);
+    EXPECT_DOUBLE_EQ(pm.kRollFactor, 2.25*0.2*0.2);
+}
+
+TEST(DemSpecies, TangentialDashpotOffAndCriticalDamping)
+{
+    speciesParams s = glass();
+    s.restitution = 0;
+    demSpeciesTable t;
+    contactOptions o;
+    o.tangentialDamping = false;
+    t.setContactOptions(o);
+    t.addSpecies(s);
+    t.build();
+    EXPECT_EQ(t.pair(0, 0).beta, 1.0);          // e = 0: critical damping
+    EXPECT_GT(t.pair(0, 0).etaNFactor, 0.0);
+    EXPECT_EQ(t.pair(0, 0).etaTFactor, 0.0);
+    EXPECT_EQ(t.pair(0, 0).hertzDampT, 0.0);
 }
 
 TEST(DemSpecies, MessageNamesContext)

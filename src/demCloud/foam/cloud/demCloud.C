@@ -8,6 +8,8 @@
 #include "demWallPatches.H"
 #include "uniformDimensionedFields.H"
 #include "Time.H"
+#include "OFstream.H"
+#include "OSspecific.H"
 #include "processorCyclicPolyPatch.H"
 
 #include <cmath>
@@ -126,6 +128,7 @@ Foam::dem::demSettings Foam::demCloud::readSettings() const
     s.autoSubStep = dict_.getOrDefault<bool>("autoSubStep", false);
     s.skinFactor = dict_.getOrDefault<scalar>("skinFactor", 0.1);
     s.fluidDensity = dict_.getOrDefault<scalar>("fluidDensity", 0);
+    s.coordinationNumber = dict_.getOrDefault<scalar>("coordinationNumber", 1);
     try
     {
         s.validate();
@@ -207,6 +210,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     simulatedSinceStart_(0)
 {
     dem::demSpeciesTable table;
+    table.setContactOptions(readDemContactOptions(dict_));
     for (const auto& s : species_) table.addSpecies(s);
     if (dict_.found("characteristicVelocity"))
     {
@@ -216,12 +220,53 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
         );
     }
     const HashTable<label> materials = readDemWallMaterials(dict_, table);
+    readDemWallPairTable(dict_, materials, table);
+    if (table.options().rolling == dem::rollingModelType::none)
+    {
+        bool muR = false;
+        for (const auto& s : species_) muR = muR || s.rollingFriction > 0;
+        for (label w = 0; w < table.nWallMaterials(); ++w)
+        {
+            muR = muR || table.wall(w).rollingFriction > 0;
+        }
+        if (muR)
+        {
+            WarningInFunction
+                << "muR is given but 'rollingModel' is none in " << dict_.objectPath()
+                << ": no rolling resistance acts (allowed: none constantTorque epsd)"
+                << endl;
+        }
+    }
 
     system_.reset(new dem::demSystem(table, readSettings()));
     wallMotions_ = addDemWallPatches(mesh_, dict_, materials, system_->walls());
     applyDemWallMotions(wallMotions_, mesh_.time().value(), system_->walls());
 
     readParticles();
+
+    if (dict_.found("contactOutput"))
+    {
+        const dictionary& cd = dict_.subDict("contactOutput");
+        contactOutput_ = true;
+        const ITstream& is = cd.lookup("particles");
+        if (is.size() == 1 && is[0].isWord() && is[0].wordToken() == "all")
+        {
+        }
+        else
+        {
+            const List<labelPair> ids = cd.get<List<labelPair>>("particles");
+            for (const labelPair& p : ids)
+            {
+                if (p.first() < 0 || p.second() < 0)
+                {
+                    FatalIOErrorInFunction(cd)
+                        << "Keyword 'particles': (origProcId origId) pairs must be >= 0, "
+                        << "or 'all'" << exit(FatalIOError);
+                }
+                contactOutputIds_.push_back(dem::makeParticleId(p.first(), p.second()));
+            }
+        }
+    }
 
     if (dict_.found("snapshots"))
     {
@@ -288,6 +333,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
             << " particles, " << species_.size() << " species, "
             << system_->walls().size() << " walls, contact model "
             << system_->settings().contactModel.c_str() << nl
+            << system_->species().summary().c_str() << nl
             << r.summary().c_str() << endl;
     }
     catch (const dem::stabilityError& err)
@@ -352,9 +398,16 @@ void Foam::demCloud::evolve()
     (
         wallMotions_, mesh_.time().value() - deltaT, system_->walls()
     );
+    const bool recordContacts = contactOutput_ && mesh_.time().writeTime();
+    if (recordContacts) system_->setContactRecording(true, contactOutputIds_);
     try
     {
         system_->advance(deltaT);
+        if (recordContacts)
+        {
+            writeContacts();
+            system_->setContactRecording(false);
+        }
         // at the end of each fluid step every particle on the processor of
         // its cell, periodic positions wrapped (the same in serial and in
         // parallel, and the state a restart reads back)
@@ -380,6 +433,42 @@ void Foam::demCloud::evolve()
         {
             nextSnapshot_ += snapshotInterval_;
         }
+    }
+}
+
+
+void Foam::demCloud::writeContacts() const
+{
+    const Time& time = mesh_.time();
+    const fileName dir = time.globalPath()/"postProcessing"/"demContacts"/time.timeName();
+    mkDir(dir);
+    const word name = Pstream::parRun()
+        ? word("contacts.processor" + Foam::name(Pstream::myProcNo()) + ".dat")
+        : word("contacts.dat");
+    OFstream os(dir/name);
+    os.precision(10);
+    os  << "# contacts of the last DEM step before time " << time.timeName()
+        << " (kind: 0 pair, 1 plane, 2 cylinder, 3 surface; b: partner origProcId origId,"
+        << " or the wall index)" << nl
+        << "# aProc aId kind bProc bId overlap nx ny nz px py pz Fn Ftx Fty Ftz"
+        << " Mrx Mry Mrz slip" << nl;
+    for (const dem::contactRecord& c : system_->contactRecords())
+    {
+        os  << dem::origProcOf(c.a) << ' ' << label(dem::origIdOf(c.a)) << ' ' << c.kind << ' ';
+        if (c.kind == 0)
+        {
+            os << dem::origProcOf(c.b) << ' ' << label(dem::origIdOf(c.b));
+        }
+        else
+        {
+            os << -1 << ' ' << label(c.wall);
+        }
+        os  << ' ' << c.overlap
+            << ' ' << c.normal[0] << ' ' << c.normal[1] << ' ' << c.normal[2]
+            << ' ' << c.point[0] << ' ' << c.point[1] << ' ' << c.point[2]
+            << ' ' << c.Fn << ' ' << c.Ft[0] << ' ' << c.Ft[1] << ' ' << c.Ft[2]
+            << ' ' << c.rollingTorque[0] << ' ' << c.rollingTorque[1] << ' '
+            << c.rollingTorque[2] << ' ' << (c.slip ? 1 : 0) << nl;
     }
 }
 

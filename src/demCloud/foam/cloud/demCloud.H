@@ -102,6 +102,11 @@ class demCloud
         //- Migration and halo exchange (parallel runs only)
         std::unique_ptr<demProcessorExchange> exchange_;
 
+        //- Per-contact output at write times ('contactOutput'): on, and the
+        //  particles it is limited to (empty: all contacts)
+        bool contactOutput_ = false;
+        std::vector<dem::particleId> contactOutputIds_;
+
         //- Wall-clock accounting for the progress report
         clockTime clock_;
         scalar wallTime_;
@@ -114,6 +119,10 @@ class demCloud
 
         //- Particles of the cloud at the current time into the system
         void readParticles();
+
+        //- The contacts recorded in this step into
+        //  postProcessing/demContacts/<time>/contacts[.processorN].dat
+        void writeContacts() const;
 
 
 public:

@@ -50,6 +50,7 @@ Foam::dem::speciesParams Foam::readDemSpecies(const dictionary& dict)
     s.poissonRatio = dict.get<scalar>("nu");
     s.restitution = dict.get<scalar>("e");
     s.friction = dict.get<scalar>("mu");
+    s.rollingFriction = dict.getOrDefault<scalar>("muR", 0);
     if (dict.found("kn"))
     {
         s.kn = dict.get<scalar>("kn");
@@ -65,7 +66,7 @@ Foam::dem::speciesParams Foam::readDemSpecies(const dictionary& dict)
         static const HashTable<word> keywordOf
         {
             {"youngsModulus", "E"}, {"poissonRatio", "nu"},
-            {"restitution", "e"}, {"friction", "mu"},
+            {"restitution", "e"}, {"friction", "mu"}, {"rollingFriction", "muR"},
             {"diameterMin", "diameterRange"}, {"diameterMax", "diameterRange"}
         };
         const word keyword = keywordOf.lookup(err.keyword(), err.keyword());
@@ -101,4 +102,76 @@ std::vector<Foam::dem::speciesParams> Foam::readDemSpeciesList
             << "No species given in 'species'" << exit(FatalIOError);
     }
     return list;
+}
+
+
+Foam::dem::contactOptions Foam::readDemContactOptions(const dictionary& cloudDict)
+{
+    dem::contactOptions o;
+    o.tangentialDamping = cloudDict.getOrDefault<bool>("tangentialDamping", true);
+    o.clipNormalForce = cloudDict.getOrDefault<bool>("clipNormalForce", false);
+    const word rolling = cloudDict.getOrDefault<word>("rollingModel", "none");
+    const word rule = cloudDict.getOrDefault<word>("wallPairRule", "wall");
+    o.rollingDampingRatio = cloudDict.getOrDefault<scalar>("rollingDampingRatio", 0.3);
+    try
+    {
+        o.rolling = dem::rollingModelFromName(rolling);
+        o.wallRule = dem::wallPairRuleFromName(rule);
+        o.validate();
+    }
+    catch (const dem::parameterError& err)
+    {
+        FatalIOErrorInFunction(cloudDict)
+            << "Keyword '" << err.keyword().c_str() << "' = " << err.value().c_str()
+            << " is out of range: allowed " << err.allowed().c_str() << exit(FatalIOError);
+    }
+    return o;
+}
+
+
+void Foam::readDemWallPairTable
+(
+    const dictionary& cloudDict,
+    const HashTable<label>& wallMaterials,
+    dem::demSpeciesTable& table
+)
+{
+    if (!cloudDict.found("wallPairs")) return;
+    const dictionary& pairs = cloudDict.subDict("wallPairs");
+    for (const entry& e : pairs)
+    {
+        // <wall material>-<species>, e.g. drum-N3
+        const word key = e.keyword();
+        const auto dash = key.find('-');
+        const word wname = dash == std::string::npos ? key : word(key.substr(0, dash));
+        const word sname = dash == std::string::npos ? word::null : word(key.substr(dash + 1));
+        label s = -1;
+        for (label i = 0; i < table.nSpecies(); ++i)
+        {
+            if (table.species(i).name == sname) s = i;
+        }
+        if (!e.isDict() || !wallMaterials.found(wname) || s < 0)
+        {
+            FatalIOErrorInFunction(pairs)
+                << "Entry '" << key << "' in 'wallPairs': expected a sub-dictionary "
+                << "named <wall material>-<species> with a wall material of "
+                << "'wallMaterials' (" << wallMaterials.sortedToc() << ") and a "
+                << "species of 'species'" << exit(FatalIOError);
+        }
+        const dictionary& d = e.dict();
+        dem::pairOverride o;
+        if (d.found("e")) o.restitution = d.get<scalar>("e");
+        if (d.found("mu")) o.friction = d.get<scalar>("mu");
+        if (d.found("muR")) o.rollingFriction = d.get<scalar>("muR");
+        if (d.found("kn")) o.kn = d.get<scalar>("kn");
+        try
+        {
+            table.setWallOverride(wallMaterials[wname], s, o);
+        }
+        catch (const dem::parameterError& err)
+        {
+            FatalIOErrorInFunction(d)
+                << "Wall pair " << key << ": " << err.what() << exit(FatalIOError);
+        }
+    }
 }

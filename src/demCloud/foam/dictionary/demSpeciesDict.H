@@ -32,6 +32,7 @@ SourceFiles
 #define demSpeciesDict_H
 
 #include "dictionary.H"
+#include "HashTable.H"
 #include "demSpecies.H"
 
 #include <vector>
@@ -47,6 +48,19 @@ std::vector<dem::speciesParams> readDemSpeciesList(const dictionary& cloudDict);
 
 //- A positive scalar entry, or a FatalIOError naming keyword and range
 scalar readPositiveScalar(const dictionary& dict, const word& keyword);
+
+//- The contact-law options of demCloudProperties: tangentialDamping,
+//  clipNormalForce, rollingModel, rollingDampingRatio, wallPairRule
+dem::contactOptions readDemContactOptions(const dictionary& cloudDict);
+
+//- Optional 'wallPairs' table: <wall material>-<species> { e; mu; muR; kn; }
+//  replacing the wallPairRule for that pair
+void readDemWallPairTable
+(
+    const dictionary& cloudDict,
+    const HashTable<label>& wallMaterials,
+    dem::demSpeciesTable& table
+);
 
 } // End namespace Foam
 

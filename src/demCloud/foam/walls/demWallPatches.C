@@ -173,10 +173,13 @@ Foam::HashTable<Foam::label> Foam::readDemWallMaterials
         const dictionary& d = e.dict();
         dem::wallMaterial w;
         w.name = e.keyword();
-        w.youngsModulus = d.get<scalar>("E");
-        w.poissonRatio = d.get<scalar>("nu");
+        w.rigid = d.getOrDefault<bool>("rigid", false);
+        // a rigid wall has no compliance: E and nu are not needed
+        w.youngsModulus = w.rigid ? d.getOrDefault<scalar>("E", 0) : d.get<scalar>("E");
+        w.poissonRatio = w.rigid ? d.getOrDefault<scalar>("nu", 0.3) : d.get<scalar>("nu");
         w.restitution = d.get<scalar>("e");
         w.friction = d.get<scalar>("mu");
+        w.rollingFriction = d.getOrDefault<scalar>("muR", 0);
         if (d.found("kn")) w.kn = d.get<scalar>("kn");
         try
         {

@@ -17,7 +17,9 @@ Description
     linearSpringDashpot (paper Eq. 6-8):
         Fn = kn delta - eta_n vn,  eta_n = 2 beta sqrt(m* kn)
         Ft = -kt dt - eta_t vt,    eta_t = 2 beta sqrt(m* kt)
-        |Ft| > mu |Fn|  ->  Ft = mu |Fn| Ft/|Ft|, dt = -(Ft + eta_t vt)/kt
+        kt |dt| > mu Fn+  ->  dt scaled to kt |dt| = mu Fn+, Ft = -kt dt
+        |Ft| > mu Fn+     ->  Ft scaled to mu Fn+ (spring kept)
+        (Fn+ = max(Fn, 0); with clipNormalForce Fn itself is max(Fn, 0))
     hertzMindlin (Hertz normal, Mindlin no-slip tangential, Tsuji damping):
         Sn = 2 E* sqrt(R* delta), Fn = 2/3 Sn delta - 2 sqrt(5/6) beta sqrt(Sn m*) vn
         St = 8 G* sqrt(R* delta), Ft = -St dt - 2 sqrt(5/6) beta sqrt(St m*) vt
@@ -28,6 +30,7 @@ Description
 #include "demTypes.H"
 #include "demSpecies.H"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -48,11 +51,29 @@ contactModelType contactModelFromName(const std::string& name);
 std::string contactModelName(contactModelType t);
 std::vector<std::string> contactModelNames();
 
+//- What a law returns for one contact (fields the caller does not read are
+//  optimised away: the structs are inlined)
+struct contactForce
+{
+    vec3 F;          //!< total force on a
+    vec3 Ft;         //!< tangential part
+    double Fn;       //!< normal force (after clipping, if on)
+    double kn;       //!< normal tangent stiffness dFn/ddelta (rolling spring)
+    bool slip;       //!< Coulomb slider active
+};
+
 //- Tangential part shared by both laws (spring with history + Coulomb slider)
+//
+//  The spring alone is truncated to the Coulomb limit mu Fn+ (Fn+ = max(Fn, 0)):
+//  the stored displacement never takes the dashpot in, so that a spring
+//  stiffening while loading (Mindlin: k_t ~ sqrt(delta)) cannot turn the
+//  friction along the slip. Sticking, the spring and dashpot act together,
+//  capped at mu Fn+ as well.
 [[gnu::always_inline]] inline vec3 tangentialForce
 (
-    double kt, double etaT, double mu, double FnMag,
-    const vec3& n, const vec3& vt, const vec3& vtd, double dt, vec3& hist
+    double kt, double etaT, double mu, double FnPos,
+    const vec3& n, const vec3& vt, const vec3& vtd, double dt, vec3& hist,
+    bool& slip
 )
 {
     // rotate the stored displacement into the current tangent plane,
@@ -70,39 +91,54 @@ std::vector<std::string> contactModelNames();
         hist = hp2 > 0 ? vec3(hp*std::sqrt(h2/hp2)) : vec3::Zero();
     }
     hist += vt*dt;
-    vec3 Ft = -kt*hist - etaT*vtd;
-    const double FtMax = mu*FnMag;
-    const double Ft2 = Ft.squaredNorm();
-    if (Ft2 > FtMax*FtMax)
+    const double FtMax = mu*FnPos;
+    const vec3 Fs = -kt*hist;
+    const double Fs2 = Fs.squaredNorm();
+    if (Fs2 > FtMax*FtMax)
     {
-        // sliding: friction force, spring truncated consistently with Eq. 7
-        if (Ft2 > 0)
-        {
-            Ft *= FtMax/std::sqrt(Ft2);
-        }
-        hist = kt > 0 ? vec3(-(Ft + etaT*vtd)/kt) : vec3::Zero();
+        // sliding: the spring truncated to the slider's force
+        slip = true;
+        const double s = FtMax/std::sqrt(Fs2);
+        hist *= s;
+        return Fs*s;
+    }
+    vec3 Ft = Fs - etaT*vtd;
+    const double Ft2 = Ft.squaredNorm();
+    slip = Ft2 > FtMax*FtMax;
+    if (slip)
+    {
+        Ft *= FtMax/std::sqrt(Ft2);
     }
     return Ft;
+}
+
+//- Normal force after the optional clip at zero
+[[gnu::always_inline]] inline double clippedNormal(double Fn, bool clip)
+{
+    return clip && Fn < 0 ? 0.0 : Fn;
 }
 
 struct linearSpringDashpot
 {
     static constexpr const char* typeName = "linearSpringDashpot";
 
-    static inline vec3 evaluate
+    static inline contactForce evaluate
     (
         const pairParams& p, double delta, const vec3& n, const vec3& vrel,
-        const vec3& vdamp, double mEff, double /*rEff*/, double dt, vec3& hist,
-        vec3& Ft
+        const vec3& vdamp, double mEff, double /*rEff*/, double dt, vec3& hist
     )
     {
+        contactForce c;
         const double sm = std::sqrt(mEff);
         const double vnd = vdamp.dot(n);
-        const double Fn = p.kn*delta - p.etaNFactor*sm*vnd;
+        c.Fn = clippedNormal(p.kn*delta - p.etaNFactor*sm*vnd, p.clipFn);
+        c.kn = p.kn;
         const vec3 vt = vrel - vrel.dot(n)*n;
         const vec3 vtd = vdamp - vnd*n;
-        Ft = tangentialForce(p.kt, p.etaTFactor*sm, p.mu, std::abs(Fn), n, vt, vtd, dt, hist);
-        return Fn*n + Ft;
+        c.Ft = tangentialForce(p.kt, p.etaTFactor*sm, p.mu, std::max(c.Fn, 0.0), n, vt, vtd,
+            dt, hist, c.slip);
+        c.F = c.Fn*n + c.Ft;
+        return c;
     }
 };
 
@@ -110,13 +146,13 @@ struct hertzMindlin
 {
     static constexpr const char* typeName = "hertzMindlin";
 
-    static inline vec3 evaluate
+    static inline contactForce evaluate
     (
         const pairParams& p, double delta, const vec3& n, const vec3& vrel,
-        const vec3& vdamp, double mEff, double rEff, double dt, vec3& hist,
-        vec3& Ft
+        const vec3& vdamp, double mEff, double rEff, double dt, vec3& hist
     )
     {
+        contactForce c;
         const double a = std::sqrt(rEff*delta);
         const double Sn = 2*p.Estar*a;
         const double St = 8*p.Gstar*a;
@@ -125,11 +161,13 @@ struct hertzMindlin
         const double gn = p.hertzDampN*sam;
         const double gt = p.hertzDampT*sam;
         const double vnd = vdamp.dot(n);
-        const double Fn = (2.0/3.0)*Sn*delta - gn*vnd;
+        c.Fn = clippedNormal((2.0/3.0)*Sn*delta - gn*vnd, p.clipFn);
+        c.kn = Sn;
         const vec3 vt = vrel - vrel.dot(n)*n;
         const vec3 vtd = vdamp - vnd*n;
-        Ft = tangentialForce(St, gt, p.mu, std::abs(Fn), n, vt, vtd, dt, hist);
-        return Fn*n + Ft;
+        c.Ft = tangentialForce(St, gt, p.mu, std::max(c.Fn, 0.0), n, vt, vtd, dt, hist, c.slip);
+        c.F = c.Fn*n + c.Ft;
+        return c;
     }
 };
 

@@ -15,6 +15,8 @@ Description
                       kind 1  plane      a: wall index
                       kind 2  cylinder   a: wall index
                       kind 3  surface    a: surface index, b: feature key
+                    kinds 4-7: the rolling spring torque (EPSD) of the same
+                    contacts, keyed as kinds 0-3
 \*---------------------------------------------------------------------------*/
 #ifndef demExchange_H
 #define demExchange_H
@@ -32,6 +34,7 @@ class demSystem;
 
 struct historyRecord
 {
+    static constexpr std::int32_t rollingKind = 4;   //!< offset of the rolling kinds
     std::int32_t kind = 0;
     std::uint64_t a = 0;
     std::uint64_t b = 0;

@@ -7,6 +7,7 @@
 #include "demTypes.H"
 
 #include <cmath>
+#include <sstream>
 
 namespace
 {
@@ -30,11 +31,36 @@ void checkNu(double v, const std::string& ctx)
 
 void checkE(double v, const std::string& ctx)
 {
-    if (std::isnan(v) || !(v > 0 && v <= 1))
+    if (std::isnan(v) || !(v >= 0 && v <= 1))
     {
-        throw parameterError("restitution", v, "(0, 1]", ctx);
+        throw parameterError("restitution", v, "[0, 1]", ctx);
     }
 }
+
+void checkMuR(double v, const std::string& ctx)
+{
+    if (!std::isfinite(v) || !(v >= 0))
+    {
+        throw parameterError("rollingFriction", v, ">= 0", ctx);
+    }
+}
+
+struct namedRule { const char* name; Foam::dem::wallPairRule rule; };
+const namedRule wallRules[] =
+{
+    {"wall", Foam::dem::wallPairRule::wall},
+    {"species", Foam::dem::wallPairRule::species},
+    {"mean", Foam::dem::wallPairRule::mean}
+};
+
+struct namedRolling { const char* name; Foam::dem::rollingModelType type; };
+const namedRolling rollingModels[] =
+{
+    {"none", Foam::dem::rollingModelType::none},
+    {"constantTorque", Foam::dem::rollingModelType::constantTorque},
+    {"epsd", Foam::dem::rollingModelType::epsd}
+};
+
 
 void checkMu(double v, const std::string& ctx)
 {
@@ -65,6 +91,7 @@ void Foam::dem::speciesParams::validate() const
     checkNu(poissonRatio, ctx);
     checkE(restitution, ctx);
     checkMu(friction, ctx);
+    checkMuR(rollingFriction, ctx);
     if (kn)
     {
         requirePositive("kn", *kn, ctx);
@@ -74,10 +101,14 @@ void Foam::dem::speciesParams::validate() const
 void Foam::dem::wallMaterial::validate() const
 {
     const std::string ctx = "wall material " + name;
-    requirePositive("youngsModulus", youngsModulus, ctx);
-    checkNu(poissonRatio, ctx);
+    if (!rigid)
+    {
+        requirePositive("youngsModulus", youngsModulus, ctx);
+        checkNu(poissonRatio, ctx);
+    }
     checkE(restitution, ctx);
     checkMu(friction, ctx);
+    checkMuR(rollingFriction, ctx);
     if (kn)
     {
         requirePositive("kn", *kn, ctx);
@@ -88,13 +119,64 @@ void Foam::dem::pairOverride::validate(const std::string& ctx) const
 {
     if (restitution) checkE(*restitution, ctx);
     if (friction) checkMu(*friction, ctx);
+    if (rollingFriction) checkMuR(*rollingFriction, ctx);
     if (kn) requirePositive("kn", *kn, ctx);
     if (ktOverKn) requirePositive("ktOverKn", *ktOverKn, ctx);
+}
+
+void Foam::dem::contactOptions::validate() const
+{
+    if (!std::isfinite(rollingDampingRatio) || !(rollingDampingRatio >= 0))
+    {
+        throw parameterError("rollingDampingRatio", rollingDampingRatio, "[0, inf)", "contact model");
+    }
+}
+
+Foam::dem::wallPairRule Foam::dem::wallPairRuleFromName(const std::string& name)
+{
+    std::string allowed;
+    for (const auto& e : wallRules)
+    {
+        if (name == e.name) return e.rule;
+        allowed += (allowed.empty() ? "" : " | ") + std::string(e.name);
+    }
+    throw parameterError("wallPairRule", name, allowed);
+}
+
+std::string Foam::dem::wallPairRuleName(wallPairRule r)
+{
+    for (const auto& e : wallRules) if (e.rule == r) return e.name;
+    return "unknown";
+}
+
+Foam::dem::rollingModelType Foam::dem::rollingModelFromName(const std::string& name)
+{
+    std::string allowed;
+    for (const auto& e : rollingModels)
+    {
+        if (name == e.name) return e.type;
+        allowed += (allowed.empty() ? "" : " | ") + std::string(e.name);
+    }
+    throw parameterError("rollingModel", name, allowed);
+}
+
+std::string Foam::dem::rollingModelName(rollingModelType t)
+{
+    for (const auto& e : rollingModels) if (e.type == t) return e.name;
+    return "unknown";
+}
+
+void Foam::dem::demSpeciesTable::setContactOptions(const contactOptions& o)
+{
+    o.validate();
+    options_ = o;
+    built_ = false;
 }
 
 double Foam::dem::demSpeciesTable::betaFromRestitution(double e)
 {
     if (e >= 1) return 0;
+    if (e <= 0) return 1;   // the limit of -ln e/sqrt(ln^2 e + pi^2): critical damping
     const double l = std::log(e);
     return -l/std::sqrt(l*l + pi*pi);
 }
@@ -162,39 +244,18 @@ int Foam::dem::demSpeciesTable::speciesIndex(const std::string& name) const
     throw parameterError("species", name, "one of the declared species", "particle");
 }
 
-Foam::dem::pairParams Foam::dem::demSpeciesTable::mix
+void Foam::dem::demSpeciesTable::derive
 (
-    const std::string& name,
-    double Ei, double nui, double ei, double mui, std::optional<double> kni,
-    double Ej, double nuj, double ej, double muj, std::optional<double> knj,
-    double mNom, double rNom, double mMin, double rMin,
-    const pairOverride* ovr, bool wall
+    pairParams& p, std::optional<double> kn, double mNom, double rNom,
+    double mMin, double rMin, const pairOverride* ovr
 ) const
 {
-    pairParams p;
-    p.name = name;
-    p.Estar = 1.0/((1 - nui*nui)/Ei + (1 - nuj*nuj)/Ej);
-    const double Gi = Ei/(2*(1 + nui));
-    const double Gj = Ej/(2*(1 + nuj));
-    p.Gstar = 1.0/((2 - nui)/Gi + (2 - nuj)/Gj);
-    // particle-wall pairs take the wall material's own e and mu
-    p.e = wall ? ej : 0.5*(ei + ej);
-    p.mu = wall ? muj : 0.5*(mui + muj);
-
-    // kn: given (harmonic mean of the two; a wall's own kn wins), else the
-    // linear stiffness with the same maximum overlap as Hertz at vChar:
+    // kn: given, else the linear stiffness with the same maximum overlap as
+    // Hertz at vChar:
     //   delta_max = (15 m* v^2/(16 E* sqrt(R*)))^(2/5),  kn = m* v^2/delta_max^2
-    if (wall && knj)
+    if (kn)
     {
-        p.kn = *knj;
-    }
-    else if (kni && knj)
-    {
-        p.kn = 2*(*kni)*(*knj)/((*kni) + (*knj));
-    }
-    else if (wall && kni)
-    {
-        p.kn = *kni;
+        p.kn = *kn;
     }
     else
     {
@@ -208,20 +269,134 @@ Foam::dem::pairParams Foam::dem::demSpeciesTable::mix
     {
         if (ovr->restitution) p.e = *ovr->restitution;
         if (ovr->friction) p.mu = *ovr->friction;
+        if (ovr->rollingFriction) p.muR = *ovr->rollingFriction;
         if (ovr->kn) p.kn = *ovr->kn;
         if (ovr->ktOverKn) p.ktOverKn = *ovr->ktOverKn;
     }
     p.kt = p.ktOverKn*p.kn;
     p.beta = betaFromRestitution(p.e);
     p.etaNFactor = 2*p.beta*std::sqrt(p.kn);
-    p.etaTFactor = 2*p.beta*std::sqrt(p.kt);
     p.hertzDamp = 2*std::sqrt(5.0/6.0)*p.beta;
     p.hertzDampN = p.hertzDamp*std::sqrt(2*p.Estar);
-    p.hertzDampT = p.hertzDamp*std::sqrt(8*p.Gstar);
+    // the tangential dashpot off: both laws see a zero coefficient (no branch)
+    const double tBeta = options_.tangentialDamping ? 1.0 : 0.0;
+    p.etaTFactor = tBeta*2*p.beta*std::sqrt(p.kt);
+    p.hertzDampT = tBeta*p.hertzDamp*std::sqrt(8*p.Gstar);
     p.mRefMin = mMin;
     p.rRefMin = rMin;
+    p.clipFn = options_.clipNormalForce;
+    p.kRollFactor = options_.rolling == rollingModelType::epsd ? 2.25*p.muR*p.muR : 0.0;
+    p.rollDampRatio = options_.rolling == rollingModelType::epsd ? options_.rollingDampingRatio : 0.0;
+}
+
+
+Foam::dem::pairParams Foam::dem::demSpeciesTable::mix
+(
+    const std::string& name,
+    const speciesParams& si, const speciesParams& sj,
+    double mNom, double rNom, double mMin, double rMin,
+    const pairOverride* ovr
+) const
+{
+    pairParams p;
+    p.name = name;
+    const double Ei = si.youngsModulus, nui = si.poissonRatio;
+    const double Ej = sj.youngsModulus, nuj = sj.poissonRatio;
+    p.Estar = 1.0/((1 - nui*nui)/Ei + (1 - nuj*nuj)/Ej);
+    const double Gi = Ei/(2*(1 + nui));
+    const double Gj = Ej/(2*(1 + nuj));
+    p.Gstar = 1.0/((2 - nui)/Gi + (2 - nuj)/Gj);
+    p.e = 0.5*(si.restitution + sj.restitution);
+    p.mu = 0.5*(si.friction + sj.friction);
+    p.muR = 0.5*(si.rollingFriction + sj.rollingFriction);
+    std::optional<double> kn;
+    if (si.kn && sj.kn) kn = 2*(*si.kn)*(*sj.kn)/((*si.kn) + (*sj.kn));
+    derive(p, kn, mNom, rNom, mMin, rMin, ovr);
     return p;
 }
+
+
+Foam::dem::pairParams Foam::dem::demSpeciesTable::mixWall
+(
+    const speciesParams& si, const wallMaterial& w,
+    double mNom, double rNom, double mMin, double rMin,
+    const pairOverride* ovr
+) const
+{
+    pairParams p;
+    p.name = w.name + "-" + si.name;
+    const double Ei = si.youngsModulus, nui = si.poissonRatio;
+    const double Gi = Ei/(2*(1 + nui));
+    if (w.rigid)
+    {
+        p.Estar = 1.0/((1 - nui*nui)/Ei);
+        p.Gstar = 1.0/((2 - nui)/Gi);
+    }
+    else
+    {
+        const double Ej = w.youngsModulus, nuj = w.poissonRatio;
+        p.Estar = 1.0/((1 - nui*nui)/Ei + (1 - nuj*nuj)/Ej);
+        const double Gj = Ej/(2*(1 + nuj));
+        p.Gstar = 1.0/((2 - nui)/Gi + (2 - nuj)/Gj);
+    }
+    switch (options_.wallRule)
+    {
+        case wallPairRule::wall:
+            p.e = w.restitution;
+            p.mu = w.friction;
+            p.muR = w.rollingFriction;
+            break;
+        case wallPairRule::species:
+            p.e = si.restitution;
+            p.mu = si.friction;
+            p.muR = si.rollingFriction;
+            break;
+        case wallPairRule::mean:
+            p.e = 0.5*(si.restitution + w.restitution);
+            p.mu = 0.5*(si.friction + w.friction);
+            p.muR = 0.5*(si.rollingFriction + w.rollingFriction);
+            break;
+    }
+    // a wall's own kn wins, else the species' (the particle-wall stiffness)
+    std::optional<double> kn = w.kn ? w.kn : si.kn;
+    derive(p, kn, mNom, rNom, mMin, rMin, ovr);
+    return p;
+}
+
+
+std::string Foam::dem::demSpeciesTable::summary() const
+{
+    std::ostringstream os;
+    os  << "DEM pair parameters (wallPairRule " << wallPairRuleName(options_.wallRule)
+        << ", tangentialDamping " << (options_.tangentialDamping ? "yes" : "no")
+        << ", clipNormalForce " << (options_.clipNormalForce ? "yes" : "no")
+        << ", rollingModel " << rollingModelName(options_.rolling) << "):";
+    auto line = [&](const pairParams& p, bool ovr)
+    {
+        os  << "\n    " << p.name << ": e " << toString(p.e) << ", mu " << toString(p.mu);
+        if (options_.rolling != rollingModelType::none) os << ", muR " << toString(p.muR);
+        os  << ", E* " << toString(p.Estar) << " Pa, kn " << toString(p.kn) << " N/m"
+            << (ovr ? " (pair override)" : "");
+    };
+    const std::size_t nS = species_.size();
+    for (std::size_t i = 0; i < nS; ++i)
+    {
+        for (std::size_t j = i; j < nS; ++j)
+        {
+            line(pairs_[i*nS + j], overrides_.count({int(i), int(j)}) > 0);
+        }
+    }
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+    {
+        for (std::size_t i = 0; i < nS; ++i)
+        {
+            line(wallPairs_[w*nS + i], wallOverrides_.count({int(w), int(i)}) > 0);
+            if (walls_[w].rigid) os << " (rigid wall)";
+        }
+    }
+    return os.str();
+}
+
 
 void Foam::dem::demSpeciesTable::build()
 {
@@ -252,26 +427,22 @@ void Foam::dem::demSpeciesTable::build()
             const auto& s2 = sw ? a : b;
             pairs_[i*nS + j] = mix
             (
-                a.name + "-" + b.name,
-                s1.youngsModulus, s1.poissonRatio, s1.restitution, s1.friction, s1.kn,
-                s2.youngsModulus, s2.poissonRatio, s2.restitution, s2.friction, s2.kn,
+                a.name + "-" + b.name, s1, s2,
                 ma*mb/(ma + mb), ra*rb/(ra + rb),
                 maMin*mbMin/(maMin + mbMin), raMin*rbMin/(raMin + rbMin),
-                it == overrides_.end() ? nullptr : &it->second, false
+                it == overrides_.end() ? nullptr : &it->second
             );
         }
         for (std::size_t w = 0; w < walls_.size(); ++w)
         {
             const auto& wm = walls_[w];
             const auto it = wallOverrides_.find({int(w), int(i)});
-            wallPairs_[w*nS + i] = mix
+            wallPairs_[w*nS + i] = mixWall
             (
-                wm.name + "-" + a.name,
-                a.youngsModulus, a.poissonRatio, a.restitution, a.friction, a.kn,
-                wm.youngsModulus, wm.poissonRatio, wm.restitution, wm.friction, wm.kn,
+                a, wm,
                 massOf(a, a.diameter), 0.5*a.diameter,
                 massOf(a, a.dMin()), 0.5*a.dMin(),
-                it == wallOverrides_.end() ? nullptr : &it->second, true
+                it == wallOverrides_.end() ? nullptr : &it->second
             );
         }
     }

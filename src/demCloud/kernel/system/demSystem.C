@@ -32,6 +32,10 @@ void Foam::dem::demSettings::validate() const
     {
         throw parameterError("fluidDensity", fluidDensity, ">= 0", "DEM settings");
     }
+    if (!std::isfinite(coordinationNumber) || !(coordinationNumber >= 1))
+    {
+        throw parameterError("coordinationNumber", coordinationNumber, "[1, inf)", "DEM settings");
+    }
     if (!std::isfinite(maxInitialOverlap) || !(maxInitialOverlap > 0))
     {
         throw parameterError("maxInitialOverlap", maxInitialOverlap, "> 0", "DEM settings");
@@ -56,7 +60,8 @@ Foam::dem::demSystem::demSystem
 :
     table_(table),
     settings_(settings),
-    model_(contactModelFromName(settings.contactModel))
+    model_(contactModelFromName(settings.contactModel)),
+    rolling_(table.options().rolling)
 {
     settings_.validate();
     if (table_.nSpecies() == 0)
@@ -105,6 +110,32 @@ void Foam::dem::demSystem::sortById()
 
 // * * * * * * * * * * * * * * * * Search  * * * * * * * * * * * * * * * * //
 
+namespace
+{
+// Sort springs by key and merge the entries of one key: per spring (t, r)
+// the first entry that sets it wins (the current list before imports)
+template<class Key>
+void mergeSprings(std::vector<std::pair<Key, Foam::dem::contactSprings>>& v)
+{
+    std::stable_sort(v.begin(), v.end(),
+        [](const auto& u, const auto& w) { return u.first < w.first; });
+    std::size_t out = 0;
+    for (std::size_t k = 0; k < v.size(); ++k)
+    {
+        if (out > 0 && v[out - 1].first == v[k].first)
+        {
+            auto& m = v[out - 1].second;
+            const auto& e = v[k].second;
+            if (!(m.has & 1) && (e.has & 1)) { m.t = e.t; m.has |= 1; }
+            if (!(m.has & 2) && (e.has & 2)) { m.r = e.r; m.has |= 2; }
+            continue;
+        }
+        v[out++] = v[k];
+    }
+    v.resize(out);
+}
+} // namespace
+
 void Foam::dem::demSystem::rebuild()
 {
     demParticles& P = particles_;
@@ -132,20 +163,26 @@ void Foam::dem::demSystem::rebuild()
     }
 
     // springs of the old list, sorted by (id_a, id_b), to find them again
-    std::vector<std::pair<std::pair<particleId, particleId>, vec3>> old;
+    const bool rollHist = rolling_ == rollingModelType::epsd;
+    std::vector<std::pair<std::pair<particleId, particleId>, contactSprings>> old;
     for (std::size_t s = 0; s < pairs_.size(); ++s)
     {
-        if (pairs_[s].hasHist) old.emplace_back(pairKeys_[s], pairHist_[s]);
+        if (!pairs_[s].hasHist) continue;
+        contactSprings c;
+        c.t = pairHist_[s];
+        c.r = rollHist ? pairRoll_[s] : vec3::Zero();
+        c.has = 3;
+        old.emplace_back(pairKeys_[s], c);
     }
     for (const auto& pp : pendingPairs_) old.push_back(pp);
     pendingPairs_.clear();
-    std::stable_sort(old.begin(), old.end(),
-        [](const auto& u, const auto& w) { return u.first < w.first; });
+    mergeSprings(old);
 
     search_.build(P, skin_, settings_.periodic, pairs_);
     const std::size_t np = pairs_.size();
     pairKeys_.resize(np);
     pairHist_.resize(np);
+    pairRoll_.assign(rollHist ? np : 0, vec3::Zero());
     for (std::size_t s = 0; s < np; ++s)
     {
         const std::pair<particleId, particleId> key(P.id[pairs_[s].a], P.id[pairs_[s].b]);
@@ -156,7 +193,8 @@ void Foam::dem::demSystem::rebuild()
         if (it != old.end() && it->first == key)
         {
             pairs_[s].hasHist = 1;
-            pairHist_[s] = it->second;
+            pairHist_[s] = it->second.t;
+            if (rollHist) pairRoll_[s] = it->second.r;
         }
     }
 
@@ -204,7 +242,7 @@ void Foam::dem::demSystem::buildWallCandidates()
 
     auto buildList = [&](auto& walls, std::vector<wallSlot>& slots,
         std::vector<std::pair<std::uint32_t, particleId>>& keys,
-        std::vector<std::pair<std::pair<std::uint32_t, particleId>, vec3>>& pending)
+        std::vector<std::pair<std::pair<std::uint32_t, particleId>, contactSprings>>& pending)
     {
         std::vector<wallSlot> old;
         old.swap(slots);
@@ -212,17 +250,19 @@ void Foam::dem::demSystem::buildWallCandidates()
         oldKeys.swap(keys);
         if (!pending.empty())
         {
-            std::vector<std::pair<std::pair<std::uint32_t, particleId>, vec3>> all;
-            for (std::size_t q = 0; q < old.size(); ++q) all.emplace_back(oldKeys[q], old[q].hist);
+            std::vector<std::pair<std::pair<std::uint32_t, particleId>, contactSprings>> all;
+            for (std::size_t q = 0; q < old.size(); ++q)
+            {
+                all.emplace_back(oldKeys[q], contactSprings{old[q].hist, old[q].roll, 3});
+            }
             for (const auto& pp : pending) all.push_back(pp);
             pending.clear();
-            std::stable_sort(all.begin(), all.end(),
-                [](const auto& u, const auto& w) { return u.first < w.first; });
+            mergeSprings(all);
             old.clear();
             oldKeys.clear();
             for (const auto& a : all)
             {
-                old.push_back(wallSlot{0, a.first.first, a.second});
+                old.push_back(wallSlot{0, a.first.first, a.second.t, a.second.r});
                 oldKeys.push_back(a.first);
             }
         }
@@ -237,9 +277,13 @@ void Foam::dem::demSystem::buildWallCandidates()
                 if (dist < P.radius[i] + skin_ && dist > -P.radius[i])
                 {
                     const std::pair<std::uint32_t, particleId> key(w, P.id[i]);
-                    wallSlot sl{i, w, vec3::Zero()};
+                    wallSlot sl{i, w, vec3::Zero(), vec3::Zero()};
                     while (k < oldKeys.size() && oldKeys[k] < key) ++k;
-                    if (k < oldKeys.size() && oldKeys[k] == key) sl.hist = old[k].hist;
+                    if (k < oldKeys.size() && oldKeys[k] == key)
+                    {
+                        sl.hist = old[k].hist;
+                        sl.roll = old[k].roll;
+                    }
                     slots.push_back(sl);
                     keys.push_back(key);
                 }
@@ -261,14 +305,20 @@ void Foam::dem::demSystem::buildWallCandidates()
         for (const auto& pt : pendingTri_)
         {
             triHistory& th = all[pt.first];
-            bool found = false;
-            for (int q = 0; q < th.n; ++q) found = found || th.key[q] == pt.second.first;
-            if (!found && th.n < maxTriContacts)
+            const contactSprings& c = pt.second.second;
+            int q = 0;
+            while (q < th.n && th.key[q] != pt.second.first) ++q;
+            if (q == th.n)
             {
-                th.key[th.n] = pt.second.first;
-                th.hist[th.n] = pt.second.second;
+                if (th.n == maxTriContacts) continue;
+                th.key[q] = pt.second.first;
+                th.hist[q] = vec3::Zero();
+                th.roll[q] = vec3::Zero();
                 ++th.n;
             }
+            // a spring already there (zero: not set) is kept
+            if ((c.has & 1) && th.hist[q].squaredNorm() == 0) th.hist[q] = c.t;
+            if ((c.has & 2) && th.roll[q].squaredNorm() == 0) th.roll[q] = c.r;
         }
         pendingTri_.clear();
         oldTriKeys.clear();
@@ -373,7 +423,22 @@ void Foam::dem::demSystem::buildWallCandidates()
 
 // * * * * * * * * * * * * * * * * Forces  * * * * * * * * * * * * * * * * //
 
-template<class Model, bool Gather>
+bool Foam::dem::demSystem::recorded(particleId a, particleId b) const
+{
+    if (recordOnly_.empty()) return true;
+    return std::binary_search(recordOnly_.begin(), recordOnly_.end(), a)
+        || std::binary_search(recordOnly_.begin(), recordOnly_.end(), b);
+}
+
+void Foam::dem::demSystem::setContactRecording(bool on, std::vector<particleId> only)
+{
+    recordContacts_ = on;
+    std::sort(only.begin(), only.end());
+    recordOnly_ = std::move(only);
+    records_.clear();
+}
+
+template<class Model, class Roll, bool Gather>
 void Foam::dem::demSystem::pairForces(double dtHist)
 {
     demParticles& P = particles_;
@@ -393,8 +458,12 @@ void Foam::dem::demSystem::pairForces(double dtHist)
     const vec3 L = settings_.periodic.length();
 
     vec3* __restrict hist = pairHist_.data();
+    vec3* __restrict rollHist = Roll::hasHistory ? pairRoll_.data() : nullptr;
+    const double* __restrict inertia = P.inertia.data();
+    const unsigned char* __restrict ghost = P.ghost.data();
     contactF_.clear();
     contactG_.clear();
+    contactM_.clear();
     std::size_t nc = 0;
     const std::size_t np = pairs_.size();
     for (std::size_t k = 0; k < np; ++k)
@@ -421,24 +490,61 @@ void Foam::dem::demSystem::pairForces(double dtHist)
         const pairParams& pp = table[std::size_t(sp[a])*nS + std::size_t(sp[b])];
         const double mEff = m[a]*m[b]/(m[a] + m[b]);
         const double rEff = r[a]*r[b]/R;
-        vec3 Ft;
         vec3 h = s.hasHist ? hist[k] : vec3::Zero();
-        const vec3 F = Model::evaluate(pp, delta, n, vrel, vd, mEff, rEff, dtHist, h, Ft);
+        const contactForce c = Model::evaluate(pp, delta, n, vrel, vd, mEff, rEff, dtHist, h);
+        const vec3& F = c.F;
         hist[k] = h;
+        vec3 M = vec3::Zero();
+        if (Roll::active)
+        {
+            // rolling part of the relative spin (torsion about n excluded)
+            const vec3 wr0 = w[a] - w[b];
+            const vec3 wrd0 = we[a] - we[b];
+            const vec3 wr = wr0 - wr0.dot(n)*n;
+            const vec3 wrd = wrd0 - wrd0.dot(n)*n;
+            const double Ia = inertia[a], Ib = inertia[b];
+            const double Ja = Ia + m[a]*r[a]*r[a], Jb = Ib + m[b]*r[b]*r[b];
+            const rollingInertia I{Ia*Ib/(Ia + Ib), Ja*Jb/(Ja + Jb)};
+            vec3 rh = vec3::Zero();
+            if (Roll::hasHistory && s.hasHist) rh = rollHist[k];
+            M = Roll::torque(pp, n, wr, wrd, std::max(c.Fn, 0.0), c.kn, rEff, I, dtHist, rh);
+            if (Roll::hasHistory) rollHist[k] = rh;
+        }
         s.hasHist = 1;
+        if (recordContacts_ && !ghost[a] && (!ghost[b] || P.id[a] < P.id[b])
+         && recorded(P.id[a], P.id[b]))
+        {
+            contactRecord rec;
+            rec.a = P.id[a];
+            rec.b = P.id[b];
+            rec.overlap = delta;
+            rec.normal = n;
+            rec.point = x[a] - (r[a] - 0.5*delta)*n;
+            rec.Fn = c.Fn;
+            rec.Ft = c.Ft;
+            rec.rollingTorque = M;
+            rec.slip = c.slip;
+            records_.push_back(rec);
+        }
         if (Gather)
         {
             s.contact = std::uint32_t(nc);
             contactF_.push_back(F);
-            contactG_.push_back(n.cross(Ft));
+            contactG_.push_back(n.cross(c.Ft));
+            if (Roll::active) contactM_.push_back(M);
         }
         else
         {
-            const vec3 tn = n.cross(Ft);
+            const vec3 tn = n.cross(c.Ft);
             f[a] += F;
             f[b] -= F;
             t[a] -= r[a]*tn;
             t[b] -= r[b]*tn;
+            if (Roll::active)
+            {
+                t[a] += M;
+                t[b] -= M;
+            }
         }
         ++nc;
     }
@@ -449,6 +555,7 @@ void Foam::dem::demSystem::pairForces(double dtHist)
     const std::size_t N = P.size();
     const vec3* __restrict cF = contactF_.data();
     const vec3* __restrict cG = contactG_.data();
+    const vec3* __restrict cM = contactM_.data();
     const std::uint32_t* __restrict inc = inc_.data();
     const demPairSlot* __restrict slots = pairs_.data();
     for (std::size_t i = 0; i < N; ++i)
@@ -463,6 +570,11 @@ void Foam::dem::demSystem::pairForces(double dtHist)
             if (e & 1) fi -= cF[sl.contact];
             else fi += cF[sl.contact];
             ti -= ri*cG[sl.contact];
+            if (Roll::active)
+            {
+                if (e & 1) ti -= cM[sl.contact];
+                else ti += cM[sl.contact];
+            }
         }
         f[i] = fi;
         t[i] = ti;
@@ -471,51 +583,92 @@ void Foam::dem::demSystem::pairForces(double dtHist)
 
 namespace
 {
-template<class Model>
+// One particle-wall contact: forces and torques on particle i; the record
+// of it if rec is not null
+template<class Model, class Roll>
 inline void wallContact
 (
     Foam::dem::demParticles& P, const std::vector<Foam::dem::vec3>& vEnd,
     const std::vector<Foam::dem::vec3>& wEnd, std::uint32_t i, double dist,
     const Foam::dem::vec3& n,
     const Foam::dem::demWallMotion& motion, const Foam::dem::pairParams& pp,
-    double dtHist, Foam::dem::vec3& hist
+    double dtHist, Foam::dem::vec3& hist, Foam::dem::vec3& roll,
+    Foam::dem::contactRecord* rec
 )
 {
-    using Foam::dem::vec3;
+    using namespace Foam::dem;
     const double r = P.radius[i];
     const double delta = r - dist;
-    const vec3 c = P.x[i] - dist*n;
-    const vec3 vw = motion.velocityAt(c);
+    const vec3 cp = P.x[i] - dist*n;
+    const vec3 vw = motion.velocityAt(cp);
     const vec3 vrel = P.v[i] - r*P.omega[i].cross(n) - vw;
     const vec3 vd = vEnd[i] - r*wEnd[i].cross(n) - vw;
-    vec3 Ft;
-    const vec3 F = Model::evaluate(pp, delta, n, vrel, vd, P.mass[i], r, dtHist, hist, Ft);
-    P.f[i] += F;
-    P.torque[i] -= r*n.cross(Ft);
+    const contactForce c = Model::evaluate(pp, delta, n, vrel, vd, P.mass[i], r, dtHist, hist);
+    P.f[i] += c.F;
+    P.torque[i] -= r*n.cross(c.Ft);
+    vec3 M = vec3::Zero();
+    if (Roll::active)
+    {
+        // spin relative to the wall's own rotation (a drum rolls the bed)
+        const vec3 wr0 = P.omega[i] - motion.Omega;
+        const vec3 wrd0 = wEnd[i] - motion.Omega;
+        const vec3 wr = wr0 - wr0.dot(n)*n;
+        const vec3 wrd = wrd0 - wrd0.dot(n)*n;
+        const double I = P.inertia[i];
+        const rollingInertia In{I, I + P.mass[i]*r*r};
+        M = Roll::torque(pp, n, wr, wrd, std::max(c.Fn, 0.0), c.kn, r, In, dtHist, roll);
+        P.torque[i] += M;
+    }
+    if (rec)
+    {
+        rec->a = P.id[i];
+        rec->overlap = delta;
+        rec->normal = n;
+        rec->point = cp;
+        rec->Fn = c.Fn;
+        rec->Ft = c.Ft;
+        rec->rollingTorque = M;
+        rec->slip = c.slip;
+    }
 }
 } // namespace
 
-template<class Model>
+template<class Model, class Roll>
 void Foam::dem::demSystem::wallForces(double dtHist)
 {
     demParticles& P = particles_;
     std::size_t nc = 0;
+    // the record of a contact being evaluated, or null
+    auto recordFor = [&](std::uint32_t i, int kind, std::uint32_t w) -> contactRecord*
+    {
+        if (!recordContacts_ || !recorded(P.id[i], P.id[i])) return nullptr;
+        records_.emplace_back();
+        records_.back().kind = kind;
+        records_.back().wall = w;
+        return &records_.back();
+    };
     // analytic walls (planes, cylinders): one slot per candidate contact
-    auto analytic = [&](std::vector<wallSlot>& slots, const auto& walls)
+    auto analytic = [&](std::vector<wallSlot>& slots, const auto& walls, int kind)
     {
         for (wallSlot& s : slots)
         {
             const auto& W = walls[s.w];
             vec3 n;
             const double dist = W.distance(P.x[s.p], n);
-            if (dist >= P.radius[s.p]) { s.hist.setZero(); continue; }
-            wallContact<Model>(P, vEnd_, wEnd_, s.p, dist, n, W.motion,
-                table_.wallPair(W.material, P.species[s.p]), dtHist, s.hist);
+            if (dist >= P.radius[s.p])
+            {
+                s.hist.setZero();
+                if (Roll::hasHistory) s.roll.setZero();
+                continue;
+            }
+            wallContact<Model, Roll>(P, vEnd_, wEnd_, s.p, dist, n, W.motion,
+                table_.wallPair(W.material, P.species[s.p]), dtHist, s.hist, s.roll,
+                recordFor(s.p, kind, s.w));
             ++nc;
         }
     };
-    analytic(planeSlots_, walls_.planes);
-    analytic(cylSlots_, walls_.cylinders);
+    analytic(planeSlots_, walls_.planes, 1);
+    analytic(cylSlots_, walls_.cylinders, 2);
 
     // triangulated surfaces: face/edge/vertex without double counting
     struct hit
@@ -602,15 +755,22 @@ void Foam::dem::demSystem::wallForces(double dtHist)
         for (const hit& h : accepted)
         {
             if (next.n == maxTriContacts) break;
-            vec3 hist = vec3::Zero();
+            vec3 hist = vec3::Zero(), roll = vec3::Zero();
             for (int q = 0; q < th.n; ++q)
             {
-                if (th.key[q] == h.key) { hist = th.hist[q]; break; }
+                if (th.key[q] == h.key)
+                {
+                    hist = th.hist[q];
+                    if (Roll::hasHistory) roll = th.roll[q];
+                    break;
+                }
             }
-            wallContact<Model>(P, vEnd_, wEnd_, i, h.dist, h.n, S.motion,
-                table_.wallPair(S.material, P.species[i]), dtHist, hist);
+            wallContact<Model, Roll>(P, vEnd_, wEnd_, i, h.dist, h.n, S.motion,
+                table_.wallPair(S.material, P.species[i]), dtHist, hist, roll,
+                recordFor(i, 3, triCandSurface_[e]));
             next.key[next.n] = h.key;
             next.hist[next.n] = hist;
+            next.roll[next.n] = roll;
             ++next.n;
             ++nc;
         }
@@ -635,18 +795,23 @@ void Foam::dem::demSystem::computeForces(double dtHist)
     }
     // predicted end-of-step velocities (set by substep; mid-step = end here
     // for the first evaluation and for ghosts)
+    if (recordContacts_) records_.clear();
     dispatchContactModel(model_, [&](auto model)
     {
         using M = decltype(model);
-        if (settings_.deterministicSum)
+        dispatchRollingModel(rolling_, [&](auto roll)
         {
-            pairForces<M, true>(dtHist);
-        }
-        else
-        {
-            pairForces<M, false>(dtHist);
-        }
-        wallForces<M>(dtHist);
+            using R = decltype(roll);
+            if (settings_.deterministicSum)
+            {
+                pairForces<M, R, true>(dtHist);
+            }
+            else
+            {
+                pairForces<M, R, false>(dtHist);
+            }
+            wallForces<M, R>(dtHist);
+        });
     });
 }
 
@@ -717,7 +882,7 @@ const Foam::dem::stabilityReport& Foam::dem::demSystem::initialise
         }
     }
     report_ = analyseStability(table_, model_, settings_.timeStepRatio,
-        mats.empty() ? std::vector<int>{-1} : mats);
+        mats.empty() ? std::vector<int>{-1} : mats, settings_.coordinationNumber);
     checkTimeStep(report_, dt, settings_.autoSubStep);
     dt_ = dt;
     dtSub_ = dt/report_.nSubSteps;
@@ -979,7 +1144,7 @@ std::size_t Foam::dem::demSystem::memoryBytes() const
 {
     return particles_.memoryBytes()
         + pairs_.capacity()*sizeof(demPairSlot)
-        + pairHist_.capacity()*sizeof(vec3)
+        + (pairHist_.capacity() + pairRoll_.capacity() + contactM_.capacity())*sizeof(vec3)
         + (incStart_.capacity() + inc_.capacity())*sizeof(std::uint32_t)
         + (contactF_.capacity() + contactG_.capacity())*sizeof(vec3)
         + triHist_.capacity()*sizeof(triHistory)
@@ -1024,18 +1189,28 @@ void Foam::dem::demSystem::historyByParticle
         r.hist = pairHist_[s];
         if (P.id[sl.a] == r.a) out[sl.a].push_back(r);
         if (P.id[sl.b] == r.b) out[sl.b].push_back(r);
+        if (!pairRoll_.empty())
+        {
+            r.kind = historyRecord::rollingKind;
+            r.hist = pairRoll_[s];
+            if (P.id[sl.a] == r.a) out[sl.a].push_back(r);
+            if (P.id[sl.b] == r.b) out[sl.b].push_back(r);
+        }
     }
     auto walls = [&](const std::vector<wallSlot>& slots, std::int32_t kind)
     {
         for (const wallSlot& sl : slots)
         {
-            if (sl.p >= P.size() || sl.hist.squaredNorm() == 0) continue;
+            if (sl.p >= P.size()) continue;
             historyRecord r;
             r.kind = kind;
             r.a = sl.w;
             r.b = 0;
             r.hist = sl.hist;
-            out[sl.p].push_back(r);
+            if (sl.hist.squaredNorm() != 0) out[sl.p].push_back(r);
+            r.kind = kind + historyRecord::rollingKind;
+            r.hist = sl.roll;
+            if (sl.roll.squaredNorm() != 0) out[sl.p].push_back(r);
         }
     };
     walls(planeSlots_, 1);
@@ -1053,6 +1228,12 @@ void Foam::dem::demSystem::historyByParticle
             r.b = th.key[q];
             r.hist = th.hist[q];
             out[i].push_back(r);
+            if (th.roll[q].squaredNorm() != 0)
+            {
+                r.kind = 3 + historyRecord::rollingKind;
+                r.hist = th.roll[q];
+                out[i].push_back(r);
+            }
         }
     }
 }
@@ -1065,24 +1246,29 @@ void Foam::dem::demSystem::importHistory
 {
     for (const historyRecord& r : records)
     {
-        switch (r.kind)
+        // kinds 4-7: the rolling springs of the contacts of kinds 0-3
+        const bool roll = r.kind >= historyRecord::rollingKind;
+        contactSprings c;
+        (roll ? c.r : c.t) = r.hist;
+        c.has = roll ? 2 : 1;
+        switch (roll ? r.kind - historyRecord::rollingKind : r.kind)
         {
             case 0:
                 if (r.a != id && r.b != id) break;
-                pendingPairs_.push_back({{std::min(r.a, r.b), std::max(r.a, r.b)}, r.hist});
+                pendingPairs_.push_back({{std::min(r.a, r.b), std::max(r.a, r.b)}, c});
                 break;
             case 1:
-                pendingPlanes_.push_back({{std::uint32_t(r.a), id}, r.hist});
+                pendingPlanes_.push_back({{std::uint32_t(r.a), id}, c});
                 break;
             case 2:
-                pendingCyls_.push_back({{std::uint32_t(r.a), id}, r.hist});
+                pendingCyls_.push_back({{std::uint32_t(r.a), id}, c});
                 break;
             case 3:
-                pendingTri_.push_back({{std::uint32_t(r.a), id}, {r.b, r.hist}});
+                pendingTri_.push_back({{std::uint32_t(r.a), id}, {r.b, c}});
                 break;
             default:
                 throw parameterError("history kind", double(r.kind), "0 (pair), 1 (plane), "
-                    "2 (cylinder), 3 (surface)", "importHistory");
+                    "2 (cylinder), 3 (surface), 4-7 (their rolling springs)", "importHistory");
         }
     }
     needRebuild_ = true;

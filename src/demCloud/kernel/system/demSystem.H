@@ -25,6 +25,7 @@ Description
 
 #include "demContactModels.H"
 #include "demErrors.H"
+#include "demRollingModels.H"
 #include "demExchange.H"
 #include "demNeighbourSearch.H"
 #include "demParticles.H"
@@ -62,8 +63,37 @@ struct demSettings
     //  in list order (faster, reproducible only for the same storage order)
     bool deterministicSum = true;
     demPeriodicBox periodic;
+    //- Stability check: the number of contacts whose explicit dashpots and
+    //  springs act on one particle at once (1: a single contact; ~6 bounds a
+    //  dense packing); see demStability.H
+    double coordinationNumber = 1;
 
     void validate() const;
+};
+
+//- One contact of the last force evaluation (per-contact output)
+struct contactRecord
+{
+    particleId a = 0;         //!< the particle (pairs: the lower id)
+    particleId b = 0;         //!< partner particle id (walls: 0)
+    int kind = 0;             //!< 0 pair, 1 plane, 2 cylinder, 3 surface
+    std::uint32_t wall = 0;   //!< wall or surface index (walls)
+    double overlap = 0;
+    vec3 normal = vec3::Zero();    //!< from the partner to a
+    vec3 point = vec3::Zero();     //!< contact point
+    double Fn = 0;                 //!< normal force on a (>0 repulsive)
+    vec3 Ft = vec3::Zero();        //!< tangential force on a
+    vec3 rollingTorque = vec3::Zero();  //!< rolling resistance torque on a
+    bool slip = false;             //!< Coulomb slider active
+};
+
+//- Contact springs of one key: tangential (t) and rolling (r), with which
+//  of the two are set (bit 1: t, bit 2: r)
+struct contactSprings
+{
+    vec3 t = vec3::Zero();
+    vec3 r = vec3::Zero();
+    unsigned char has = 0;
 };
 
 class demSystem
@@ -74,22 +104,26 @@ public:
         std::uint32_t p;
         std::uint32_t w;
         vec3 hist;
+        vec3 roll;    //!< rolling spring torque (EPSD)
     };
 
 private:
     demSpeciesTable table_;
     demSettings settings_;
     contactModelType model_;
+    rollingModelType rolling_;
     demParticles particles_;
     demWalls walls_;
     demNeighbourSearch search_;
 
     std::vector<demPairSlot> pairs_;
     std::vector<vec3> pairHist_;    //!< tangential springs, parallel to pairs_
+    std::vector<vec3> pairRoll_;    //!< rolling springs (EPSD only), parallel to pairs_
     std::vector<std::uint32_t> incStart_;  //!< CSR: pair ends of each particle
     std::vector<std::uint32_t> inc_;       //!< (pair << 1 | b-side), by partner id
     std::vector<vec3> contactF_;    //!< force on a of each contact this step
     std::vector<vec3> contactG_;    //!< n x F_t of each contact (torque = -r G)
+    std::vector<vec3> contactM_;    //!< rolling torque on a of each contact
     std::vector<std::pair<particleId, particleId>> pairKeys_;
     std::vector<std::pair<std::uint32_t, particleId>> planeKeys_;
     std::vector<std::pair<std::uint32_t, particleId>> cylKeys_;
@@ -107,17 +141,22 @@ private:
         int n = 0;
         std::array<std::uint64_t, maxTriContacts> key{};
         std::array<vec3, maxTriContacts> hist;
+        std::array<vec3, maxTriContacts> roll;
     };
     std::vector<triHistory> triHist_;                       //!< per entry
     std::vector<std::pair<std::uint32_t, particleId>> triKeys_;  //!< (surface, id)
 
     demExchange* exchange_ = nullptr;   //!< parallel hooks (not owned)
     //- Imported springs waiting for the next list build
-    std::vector<std::pair<std::pair<particleId, particleId>, vec3>> pendingPairs_;
-    std::vector<std::pair<std::pair<std::uint32_t, particleId>, vec3>> pendingPlanes_;
-    std::vector<std::pair<std::pair<std::uint32_t, particleId>, vec3>> pendingCyls_;
-    std::vector<std::pair<std::pair<std::uint32_t, particleId>, std::pair<std::uint64_t, vec3>>>
-        pendingTri_;
+    std::vector<std::pair<std::pair<particleId, particleId>, contactSprings>> pendingPairs_;
+    std::vector<std::pair<std::pair<std::uint32_t, particleId>, contactSprings>> pendingPlanes_;
+    std::vector<std::pair<std::pair<std::uint32_t, particleId>, contactSprings>> pendingCyls_;
+    std::vector<std::pair<std::pair<std::uint32_t, particleId>,
+        std::pair<std::uint64_t, contactSprings>>> pendingTri_;
+
+    bool recordContacts_ = false;
+    std::vector<particleId> recordOnly_;    //!< sorted; empty: all contacts
+    std::vector<contactRecord> records_;
 
     std::vector<vec3> x0_;     //!< positions at the last build
     std::vector<vec3> vEnd_;   //!< predicted end-of-step velocity (dashpots)
@@ -136,8 +175,9 @@ private:
 
     void rebuild();
     void computeForces(double dtHist);
-    template<class Model, bool Gather> void pairForces(double dtHist);
-    template<class Model> void wallForces(double dtHist);
+    template<class Model, class Roll, bool Gather> void pairForces(double dtHist);
+    template<class Model, class Roll> void wallForces(double dtHist);
+    bool recorded(particleId a, particleId b) const;
     void buildWallCandidates();
     void checkInitialOverlaps() const;
     void substep();
@@ -152,6 +192,7 @@ public:
     const demSpeciesTable& species() const { return table_; }
     const demSettings& settings() const { return settings_; }
     contactModelType model() const { return model_; }
+    rollingModelType rollingModel() const { return rolling_; }
 
     //- Add a particle of species s with diameter d; returns storage index
     std::size_t addParticle
@@ -210,6 +251,12 @@ public:
     std::size_t memoryBytes() const;
     //- Tangential spring of the pair (ida, idb), zero if none
     vec3 pairHistory(particleId ida, particleId idb) const;
+
+    //- Record every contact of each force evaluation (the records of the
+    //  last one are kept; only particles in 'only' if it is not empty;
+    //  pairs between an owned particle and a ghost once over the processors)
+    void setContactRecording(bool on, std::vector<particleId> only = {});
+    const std::vector<contactRecord>& contactRecords() const { return records_; }
 };
 
 } // namespace dem
