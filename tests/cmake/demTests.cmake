@@ -3,7 +3,8 @@
 # test, so `ctest -R` and `ctest -L` select single tests.
 #
 #   dem_add_gtest(<binary> LABELS <label>... [NP <ranks>] [TIMEOUT <s>])
-#       NP n runs the binary under mpirun -np n --oversubscribe (the test name gets ".npN")
+#       NP n runs the binary under mpirun -np n --oversubscribe (the test name gets ".npN");
+#       tests of a suite whose name ends in "Long" get the label long instead
 #   dem_add_script_test(<name> <script> LABELS <label>... [TIMEOUT <s>])
 #       a shell script (a case run that asserts on its results); exit 0 means pass
 
@@ -45,8 +46,13 @@ function(dem_add_gtest binary)
                 set(tname "${binary}.${name}")
                 set(procs 1)
             endif()
+            # suites named *Long (e.g. DemKernelLong) are the long physics runs
+            set(labels "${T_LABELS}")
+            if(suite MATCHES "Long$")
+                set(labels long)
+            endif()
             set_tests_properties("${tname}" PROPERTIES
-                LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} PROCESSORS ${procs})
+                LABELS "${labels}" TIMEOUT ${T_TIMEOUT} PROCESSORS ${procs})
         endif()
     endforeach()
 endfunction()

@@ -55,7 +55,8 @@ TEST(demSpeciesDict, impossibleValuesNameTheKeyword)
         badCase{"density 0;", "density"},
         badCase{"E -5;", "E"},
         badCase{"e 1.5;", "e"},
-        badCase{"e 0;", "e"},
+        badCase{"e -0.1;", "e"},
+        badCase{"muR -0.2;", "muR"},
         badCase{"nu 0.5;", "nu"},
         badCase{"nu -1;", "nu"},
         badCase{"mu -0.1;", "mu"},
@@ -79,4 +80,73 @@ TEST(demSpeciesDict, missingKeywordIsAFatalError)
     );
     const std::string msg = demTest::fatalMessage([&] { readDemSpeciesList(d); });
     EXPECT_NE(msg.find("density"), std::string::npos) << msg;
+}
+
+
+TEST(demSpeciesDict, contactOptionsAndTheirErrors)
+{
+    const dictionary good = demTest::dictFromString
+    (
+        "tangentialDamping no; clipNormalForce yes; rollingModel epsd; "
+        "rollingDampingRatio 0.2; wallPairRule species;"
+    );
+    const dem::contactOptions o = readDemContactOptions(good);
+    EXPECT_FALSE(o.tangentialDamping);
+    EXPECT_TRUE(o.clipNormalForce);
+    EXPECT_EQ(o.rolling, dem::rollingModelType::epsd);
+    EXPECT_DOUBLE_EQ(o.rollingDampingRatio, 0.2);
+    EXPECT_EQ(o.wallRule, dem::wallPairRule::species);
+    // defaults: the earlier behaviour
+    const dem::contactOptions d = readDemContactOptions(demTest::dictFromString(""));
+    EXPECT_TRUE(d.tangentialDamping);
+    EXPECT_FALSE(d.clipNormalForce);
+    EXPECT_EQ(d.rolling, dem::rollingModelType::none);
+    EXPECT_EQ(d.wallRule, dem::wallPairRule::wall);
+
+    struct badCase { const char* text; const char* keyword; const char* allowed; };
+    for (const badCase& b :
+    {
+        badCase{"rollingModel cone;", "rollingModel", "none | constantTorque | epsd"},
+        badCase{"wallPairRule max;", "wallPairRule", "wall | species | mean"},
+        badCase{"rollingDampingRatio -1;", "rollingDampingRatio", "[0, inf)"},
+    })
+    {
+        const dictionary bad = demTest::dictFromString(b.text);
+        const std::string msg = demTest::fatalMessage([&] { readDemContactOptions(bad); });
+        EXPECT_NE(msg.find(b.keyword), std::string::npos) << b.text << ": " << msg;
+        EXPECT_NE(msg.find(b.allowed), std::string::npos) << b.text << ": " << msg;
+    }
+}
+
+
+TEST(demSpeciesDict, wallPairTableNamesUnknownPairs)
+{
+    dem::demSpeciesTable table;
+    dem::speciesParams s;
+    s.name = "N3";
+    s.diameter = 3.3e-3;
+    s.density = 1140;
+    s.youngsModulus = 5e4;
+    table.addSpecies(s);
+    dem::wallMaterial w;
+    w.name = "drum";
+    w.rigid = true;
+    HashTable<label> mats;
+    mats.insert("drum", table.addWallMaterial(w));
+    readDemWallPairTable
+    (
+        demTest::dictFromString("wallPairs { drum-N3 { e 0.4; muR 0.1; } }"), mats, table
+    );
+    table.build();
+    EXPECT_DOUBLE_EQ(table.wallPair(0, 0).e, 0.4);
+    EXPECT_DOUBLE_EQ(table.wallPair(0, 0).muR, 0.1);
+    const std::string msg = demTest::fatalMessage([&]
+    {
+        readDemWallPairTable
+        (
+            demTest::dictFromString("wallPairs { drum-N6 { e 0.4; } }"), mats, table
+        );
+    });
+    EXPECT_NE(msg.find("drum-N6"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("wallPairs"), std::string::npos) << msg;
 }

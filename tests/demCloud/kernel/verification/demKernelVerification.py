@@ -6,8 +6,13 @@ over a range of time steps dt = t_c/N and writes, to docs/verification/:
     demKernelVerification.md   the table of what this run measured
     demKernelVerification.png  error against wall-clock seconds per case
 
+With --laws, the contact-law benchmark set instead (sliding and spinning
+impacts, damped restitution, rolling resistance, heap angle), written to
+    contactLawsVerification.md / contactLawsVerification.png
+(docs/verification/contactLaws.md explains the laws and the cases).
+
 Usage (from the repository root, after `. etc/bashrc`):
-    python3 tests/demCloud/kernel/verification/demKernelVerification.py [-r REPEATS]
+    python3 tests/demCloud/kernel/verification/demKernelVerification.py [-r REPEATS] [--laws]
 """
 import argparse
 import os
@@ -18,6 +23,7 @@ from collections import defaultdict
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..", ".."))
 OUT = os.path.join(ROOT, "docs", "verification")
 FRACTIONS = [5, 10, 20, 50, 100, 200, 500]
+LAW_FRACTIONS = [10, 20, 50, 100, 200]
 
 
 def driver():
@@ -46,10 +52,15 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("-r", "--repeats", type=int, default=5,
                     help="runs per point; the fastest wall-clock time is kept")
+    ap.add_argument("--laws", action="store_true",
+                    help="the contact-law benchmark set (contactLawsVerification.*)")
     args = ap.parse_args()
     exe = driver()
-    out = subprocess.check_output([exe, "-r", str(args.repeats)] + [str(f) for f in FRACTIONS],
-                                  text=True)
+    fractions = LAW_FRACTIONS if args.laws else FRACTIONS
+    out = subprocess.check_output([exe, "-r", str(args.repeats)]
+                                  + (["-laws"] if args.laws else [])
+                                  + [str(f) for f in fractions], text=True)
+    name = "contactLawsVerification" if args.laws else "demKernelVerification"
     rows = []
     for line in out.splitlines():
         if line.startswith("#") or not line.strip():
@@ -60,16 +71,25 @@ def main():
                          analytic=float(an)))
 
     os.makedirs(OUT, exist_ok=True)
-    md = os.path.join(OUT, "demKernelVerification.md")
+    md = os.path.join(OUT, name + ".md")
     with open(md, "w") as f:
-        f.write("# DEM kernel verification: error against run time\n\n")
-        f.write("Written by `tests/demCloud/kernel/verification/demKernelVerification.py` "
-                "(do not edit by hand). dt = t_c/N, t_c the analytic contact duration of "
-                "the scene's pair; error is relative to the analytic value (oblique "
-                "impact: absolute on the tangential restitution, spin relative to "
-                "max(|omega|, v_n/r)); seconds: fastest of %d wall-clock runs on this "
-                "machine, one core.\n\n" % args.repeats)
-        f.write("![error vs run time](demKernelVerification.png)\n\n")
+        if args.laws:
+            f.write("# Contact-law benchmark set: error against run time\n\n")
+            f.write("Written by `tests/demCloud/kernel/verification/demKernelVerification.py "
+                    "--laws` (do not edit by hand; the laws and cases: contactLaws.md). "
+                    "dt = t_c/N; error relative to the analytic or converged value "
+                    "(restitutionVsConverged: the same law at dt = t_c/4000; heap: N = 0, "
+                    "measured angle in degrees, no reference); seconds: fastest of %d "
+                    "wall-clock runs on this machine, one core.\n\n" % args.repeats)
+        else:
+            f.write("# DEM kernel verification: error against run time\n\n")
+            f.write("Written by `tests/demCloud/kernel/verification/demKernelVerification.py` "
+                    "(do not edit by hand). dt = t_c/N, t_c the analytic contact duration of "
+                    "the scene's pair; error is relative to the analytic value (oblique "
+                    "impact: absolute on the tangential restitution, spin relative to "
+                    "max(|omega|, v_n/r)); seconds: fastest of %d wall-clock runs on this "
+                    "machine, one core.\n\n" % args.repeats)
+        f.write("![error vs run time](%s.png)\n\n" % name)
         f.write("| case | quantity | N | dt [s] | steps | measured | analytic | error | seconds |\n")
         f.write("|---|---|---:|---:|---:|---:|---:|---:|---:|\n")
         for r in rows:
@@ -86,7 +106,13 @@ def main():
     fig, axes = plt.subplots(1, 2, figsize=(15, 6.5))
     for ax, which in zip(axes, ("impacts", "other")):
         for (c, q), rs in sorted(series.items()):
-            impacts = "Impact" in c or "oblique" in c
+            # no reference to converge to: the heap angles, the law's own e, the
+            # unclipped net-impulse ratio (a property of the law, not an error)
+            if args.laws and (c.startswith("heap") or q in ("convergedVsInput", "wrongSignSteps")
+                              or (q == "frictionOverNetImpulse" and "Clip" not in c)):
+                continue
+            impacts = ("Impact" in c or "oblique" in c) if not args.laws else \
+                ("sliding" in c or "backspin" in c or "restitution" in c)
             if (which == "impacts") != impacts:
                 continue
             rs = sorted(rs, key=lambda r: r["N"])
@@ -94,16 +120,20 @@ def main():
             ys = [max(r["error"], 1e-16) for r in rs]
             ax.loglog(xs, ys, "o-", ms=3, label="%s %s" % (c, q))
         ax.set_xlabel("wall-clock run time [s] (dt = t_c/N, N = %s)" %
-                      ",".join(str(f) for f in FRACTIONS))
+                      ",".join(str(f) for f in fractions))
         ax.set_ylabel("error against analytic answer")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=6.5, ncol=2)
-    axes[0].set_title("normal and oblique impacts")
-    axes[1].set_title("free fall, resting particle and column, incline, elastic-gas energy")
+    if args.laws:
+        axes[0].set_title("sliding/spinning impacts, damped restitution")
+        axes[1].set_title("rolling resistance: rolling to rest, inclines")
+    else:
+        axes[0].set_title("normal and oblique impacts")
+        axes[1].set_title("free fall, resting particle and column, incline, elastic-gas energy")
     fig.suptitle("demFoam DEM kernel verification (errors below 1e-16 drawn at 1e-16)",
                  fontsize=10)
     fig.tight_layout()
-    png = os.path.join(OUT, "demKernelVerification.png")
+    png = os.path.join(OUT, name + ".png")
     fig.savefig(png, dpi=110)
     print("wrote", md, "and", png)
 

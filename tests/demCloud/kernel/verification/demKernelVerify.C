@@ -8,9 +8,11 @@ Description
     one line per quantity: case N dt error wallSeconds steps measured analytic
 
 Usage
-    demKernelVerify [-r repeats] [N1 N2 ...]   (default 5 10 20 50 100 200)
-    each case runs `repeats` times; the fastest wall-clock time is printed
+    demKernelVerify [-r repeats] [-laws] [N1 N2 ...]   (default 5 10 20 50 100 200)
+    each case runs `repeats` times; the fastest wall-clock time is printed;
+    -laws: the contact-law benchmark set (demContactLawCases) instead
 \*---------------------------------------------------------------------------*/
+#include "demContactLawCases.H"
 #include "demVerificationCases.H"
 
 #include <algorithm>
@@ -26,8 +28,14 @@ int main(int argc, char** argv)
 {
     std::vector<double> fractions;
     int repeats = 1;
+    bool laws = false;
     for (int i = 1; i < argc; ++i)
     {
+        if (std::string(argv[i]) == "-laws")
+        {
+            laws = true;
+            continue;
+        }
         if (std::string(argv[i]) == "-r" && i + 1 < argc)
         {
             repeats = std::max(1, std::atoi(argv[++i]));
@@ -58,6 +66,51 @@ int main(int argc, char** argv)
         }
         std::fflush(stdout);
     };
+    using R = std::vector<verification::result>;
+    auto run = [&](const std::string& c, double N, const std::function<R()>& f)
+    {
+        print(c, N, f(), f);
+    };
+    const auto ct = rollingModelType::constantTorque;
+    const auto ep = rollingModelType::epsd;
+    for (const double N : fractions)
+    {
+        if (!laws) break;
+        for (const double e : {0.25, 0.5})
+        {
+            const std::string es = std::to_string(e).substr(0, 4);
+            run("sliding_lsd_e" + es, N, [&]() { return verification::slidingImpact(lin, e, 0.3, 0, false, N); });
+            run("slidingClip_lsd_e" + es, N, [&]() { return verification::slidingImpact(lin, e, 0.3, 0, true, N); });
+            run("backspin_hertz_e" + es, N, [&]() { return verification::slidingImpact(hz, e, 0.3, 3, false, N); });
+            run("backspinClip_hertz_e" + es, N, [&]() { return verification::slidingImpact(hz, e, 0.3, 3, true, N); });
+        }
+        for (const double e : {0.1, 0.3, 0.5, 0.7, 0.9})
+        {
+            const std::string es = std::to_string(e).substr(0, 3);
+            run("restitution_hertz_e" + es, N, [&]() { return verification::dampedRestitution(hz, e, N); });
+        }
+        for (const double e : {0.3, 0.6})
+        {
+            const std::string es = std::to_string(e).substr(0, 3);
+            run("restitutionClip_lsd_e" + es, N, [&]() { return verification::dampedRestitution(lin, e, N, true); });
+        }
+        run("rollToRest_constantTorque", N, [&]() { return verification::rollingToRest(ct, 0.1, N); });
+        run("rollToRest_epsd", N, [&]() { return verification::rollingToRest(ep, 0.1, N); });
+        run("incline20_constantTorque", N, [&]() { return verification::rollingIncline(ct, 20, 0.1, N); });
+        run("incline20_epsd", N, [&]() { return verification::rollingIncline(ep, 20, 0.1, N); });
+        run("incline5_epsd_static", N, [&]() { return verification::rollingIncline(ep, 5, 0.15, N); });
+        run("incline5_constantTorque_creep", N, [&]() { return verification::rollingIncline(ct, 5, 0.15, N); });
+    }
+    if (laws)
+    {
+        repeats = 1;    // the heaps run for seconds: timed once
+        for (const double muR : {0.0, 0.1, 0.2, 0.5})
+        {
+            run("heap_epsd_muR" + std::to_string(muR).substr(0, 3), 0,
+                [&]() { return verification::heapAngle(muR); });
+        }
+        return 0;
+    }
     for (const double N : fractions)
     {
         for (const double e : {0.1, 0.5, 0.9, 1.0})
