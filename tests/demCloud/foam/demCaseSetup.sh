@@ -11,6 +11,12 @@ demBoxCase()
             s/^writeControl .*/writeControl    runTime;/; s/^writeInterval .*/writeInterval   $writeInterval;/" \
         "$dir/system/controlDict"
     sed -i 's/^    seed        2021;/    seed        2021;\n    UFluctuation 1.0;/' "$dir/constant/demCloudProperties"
+    # DEM_ROLLING=epsd|constantTorque: the same box with rolling resistance (muR 0.2 for
+    # every species and wall) and the per-contact output at each write time
+    if [ -n "${DEM_ROLLING:-}" ]; then
+        sed -i "s/^timeStep /rollingModel    $DEM_ROLLING;\ncontactOutput   { particles all; }\ntimeStep /;
+                s/^\( *\)mu          0.4;/\1mu          0.4;\n\1muR         0.2;/" "$dir/constant/demCloudProperties"
+    fi
 }
 
 runIn()

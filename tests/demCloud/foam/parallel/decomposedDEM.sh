@@ -4,6 +4,8 @@
 # run for 2,500 DEM steps serially and on N processors with every DEM step's particle
 # count, mass and id set checked; after reconstructPar the trajectories must agree with
 # the serial run (the test asserts the agreement that docs/parallel.md states).
+# With DEM_ROLLING=epsd (or constantTorque) the box has rolling resistance and writes its
+# contacts: the processors' contact files together must equal the serial one, each pair once.
 #   decomposedDEM.sh N
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -53,6 +55,18 @@ else:
     print(f"max |x_serial - x_parallel| = {dx:.3e} m, max |U_serial - U_parallel| = {du:.3e} m/s")
     # positions are written with 17 significant digits: bitwise-equal runs agree exactly
     ok = dx == 0.0 and du == 0.0
+if ok and os.environ.get("DEM_ROLLING"):
+    import glob
+    t = os.environ.get("END", "0.05")
+    def contacts(case):
+        rows = []
+        for f in sorted(glob.glob(f"{case}/postProcessing/demContacts/{t}/contacts*.dat")):
+            rows += [l.split() for l in open(f) if not l.startswith("#")]
+        return sorted(rows)
+    cs, cp = contacts(sys.argv[1]), contacts(sys.argv[2])
+    mr = max((abs(float(r[16])) + abs(float(r[17])) + abs(float(r[18])) for r in cs), default=0)
+    print(f"contacts at {t}: serial {len(cs)}, processors together {len(cp)}; largest rolling torque {mr:.3e} N m")
+    ok = len(cs) > 50 and cs == cp and mr > 0
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
 PY
