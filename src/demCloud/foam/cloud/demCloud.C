@@ -209,6 +209,21 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     wallTime_(0),
     simulatedSinceStart_(0)
 {
+    // every keyword of the dictionary is read by the cloud, the insertion
+    // (demInsertParticles), the fluid coupling or the graphics
+    checkDemKeywords
+    (
+        dict_,
+        {
+            "cloudName", "contactModel", "timeStep", "timeStepRatio", "autoSubStep",
+            "skinFactor", "fluidDensity", "fluidStepMultiple", "characteristicVelocity",
+            "coordinationNumber", "periodic", "haloWidth", "checkParticlesEveryStep",
+            "tangentialDamping", "clipNormalForce", "rollingModel", "rollingDampingRatio",
+            "wallPairRule", "wallPairs", "contactOutput", "snapshots", "graphics",
+            "species", "wallMaterials", "walls", "insertion", "coupling"
+        },
+        "demCloud " + cloudName_, true
+    );
     dem::demSpeciesTable table;
     table.setContactOptions(readDemContactOptions(dict_));
     for (const auto& s : species_) table.addSpecies(s);
@@ -239,6 +254,18 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     }
 
     system_.reset(new dem::demSystem(table, readSettings()));
+    if (system_->model() == dem::contactModelType::hertzMindlin)
+    {
+        for (const auto& s : species_)
+        {
+            if (s.kn)
+            {
+                Info<< "demCloud " << cloudName_ << ": species " << s.name.c_str()
+                    << ": kn is not used by hertzMindlin (E and nu set the contact)" << endl;
+            }
+        }
+    }
+
     wallMotions_ = addDemWallPatches(mesh_, dict_, materials, system_->walls());
     applyDemWallMotions(wallMotions_, mesh_.time().value(), system_->walls());
 

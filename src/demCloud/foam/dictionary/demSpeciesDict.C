@@ -8,6 +8,72 @@
 #include "Pair.H"
 #include "HashTable.H"
 
+#include <algorithm>
+#include <vector>
+
+namespace
+{
+// Levenshtein distance (keyword suggestions)
+std::size_t editDistance(const std::string& a, const std::string& b)
+{
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i)
+    {
+        std::size_t diag = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j)
+        {
+            const std::size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+} // End anonymous namespace
+
+
+void Foam::checkDemKeywords
+(
+    const dictionary& dict,
+    const wordList& valid,
+    const word& context,
+    bool macrosAllowed
+)
+{
+    for (const entry& e : dict)
+    {
+        const word& key = e.keyword();
+        if (key == "FoamFile" || valid.found(key)) continue;
+        word closest;
+        std::size_t best = std::string::npos;
+        for (const word& v : valid)
+        {
+            const std::size_t d = editDistance(key, v);
+            if (d < best)
+            {
+                best = d;
+                closest = v;
+            }
+        }
+        const bool typo = best <= std::max<std::size_t>(2, key.size()/4);
+        // a sub-dictionary that resembles no keyword may be a $macro of the user's
+        if (macrosAllowed && e.isDict() && !typo)
+        {
+            WarningInFunction
+                << context << ": sub-dictionary '" << key << "' in " << dict.name()
+                << " is not read (fine if it is a $macro); keywords: " << valid << endl;
+            continue;
+        }
+        FatalIOErrorInFunction(dict)
+            << context << ": unknown keyword '" << key << "'"
+            << (typo ? word(" (did you mean '" + closest + "'?)") : word::null)
+            << "; valid keywords: " << valid << exit(FatalIOError);
+    }
+}
+
+
 Foam::scalar Foam::readPositiveScalar(const dictionary& dict, const word& keyword)
 {
     const scalar v = dict.get<scalar>(keyword);
@@ -25,6 +91,12 @@ Foam::dem::speciesParams Foam::readDemSpecies(const dictionary& dict)
 {
     dem::speciesParams s;
     s.name = dict.dictName();
+    checkDemKeywords
+    (
+        dict,
+        {"diameter", "diameterRange", "density", "E", "nu", "e", "mu", "muR", "kn"},
+        "Species " + s.name, false
+    );
 
     const bool hasD = dict.found("diameter");
     const bool hasRange = dict.found("diameterRange");

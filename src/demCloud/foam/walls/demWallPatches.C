@@ -173,6 +173,11 @@ Foam::HashTable<Foam::label> Foam::readDemWallMaterials
         const dictionary& d = e.dict();
         dem::wallMaterial w;
         w.name = e.keyword();
+        checkDemKeywords
+        (
+            d, {"E", "nu", "e", "mu", "muR", "kn", "rigid"},
+            "Wall material " + w.name, false
+        );
         w.rigid = d.getOrDefault<bool>("rigid", false);
         // a rigid wall has no compliance: E and nu are not needed
         w.youngsModulus = w.rigid ? d.getOrDefault<scalar>("E", 0) : d.get<scalar>("E");

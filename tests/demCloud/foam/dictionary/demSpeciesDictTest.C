@@ -150,3 +150,34 @@ TEST(demSpeciesDict, wallPairTableNamesUnknownPairs)
     EXPECT_NE(msg.find("drum-N6"), std::string::npos) << msg;
     EXPECT_NE(msg.find("wallPairs"), std::string::npos) << msg;
 }
+
+
+TEST(demSpeciesDict, misspelledKeywordsAreRefusedWithASuggestion)
+{
+    const wordList valid({"timeStep", "timeStepRatio", "autoSubStep", "species"});
+    const std::string msg = demTest::fatalMessage([&]
+    {
+        checkDemKeywords
+        (
+            demTest::dictFromString("timeStep 1e-5; timeStepRatoi 10;"), valid, "demCloud c", true
+        );
+    });
+    EXPECT_NE(msg.find("unknown keyword 'timeStepRatoi'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("did you mean 'timeStepRatio'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("autoSubStep"), std::string::npos) << msg;   // the valid list
+    // a misspelled sub-dictionary is refused too; an unrelated one (a $macro) only warns
+    const std::string sub = demTest::fatalMessage([&]
+    {
+        checkDemKeywords(demTest::dictFromString("speceis { }"), valid, "demCloud c", true);
+    });
+    EXPECT_NE(sub.find("did you mean 'species'"), std::string::npos) << sub;
+    const std::string macro = demTest::fatalMessage([&]
+    {
+        checkDemKeywords(demTest::dictFromString("rotation { omega 1; }"), valid, "demCloud c", true);
+    });
+    EXPECT_TRUE(macro.empty()) << macro;
+    // species entries: every keyword must be one the species reads
+    const std::string sp = speciesError("dencity 1140;");
+    EXPECT_NE(sp.find("'dencity'"), std::string::npos) << sp;
+    EXPECT_NE(sp.find("did you mean 'density'"), std::string::npos) << sp;
+}
