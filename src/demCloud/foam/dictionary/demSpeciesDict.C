@@ -58,18 +58,21 @@ void Foam::checkDemKeywords
             }
         }
         const bool typo = best <= std::max<std::size_t>(2, key.size()/4);
+        std::string list;
+        for (const word& v : valid) list += (list.empty() ? "" : " ") + v;
         // a sub-dictionary that resembles no keyword may be a $macro of the user's
         if (macrosAllowed && e.isDict() && !typo)
         {
             WarningInFunction
                 << context << ": sub-dictionary '" << key << "' in " << dict.name()
-                << " is not read (fine if it is a $macro); keywords: " << valid << endl;
+                << " is not read (fine if it is a $macro: '#remove " << key
+                << "' after its use silences this); keywords: " << list.c_str() << endl;
             continue;
         }
         FatalIOErrorInFunction(dict)
             << context << ": unknown keyword '" << key << "'"
             << (typo ? word(" (did you mean '" + closest + "'?)") : word::null)
-            << "; valid keywords: " << valid << exit(FatalIOError);
+            << "; valid keywords: " << list.c_str() << exit(FatalIOError);
     }
 }
 
