@@ -62,6 +62,24 @@ struct contactForce
     bool slip;       //!< Coulomb slider active
 };
 
+//- Rotate a stored spring (displacement or torque) into the current tangent
+//  plane, keeping its length (a spring below 1e-140 is dropped: avoids
+//  denormal arithmetic)
+[[gnu::always_inline]] inline void rotateIntoTangentPlane(vec3& hist, const vec3& n)
+{
+    const double h2 = hist.squaredNorm();
+    if (h2 < 1e-280)
+    {
+        hist.setZero();
+    }
+    else
+    {
+        vec3 hp = hist - n*n.dot(hist);
+        const double hp2 = hp.squaredNorm();
+        hist = hp2 > 0 ? vec3(hp*std::sqrt(h2/hp2)) : vec3::Zero();
+    }
+}
+
 //- Tangential part shared by both laws (spring with history + Coulomb slider)
 //
 //  The spring alone is truncated to the Coulomb limit mu Fn+ (Fn+ = max(Fn, 0)):
@@ -76,20 +94,7 @@ struct contactForce
     bool& slip
 )
 {
-    // rotate the stored displacement into the current tangent plane,
-    // keeping its length
-    // (a spring below 1e-140 m is dropped: avoids denormal arithmetic)
-    const double h2 = hist.squaredNorm();
-    if (h2 < 1e-280)
-    {
-        hist.setZero();
-    }
-    else
-    {
-        vec3 hp = hist - n*n.dot(hist);
-        const double hp2 = hp.squaredNorm();
-        hist = hp2 > 0 ? vec3(hp*std::sqrt(h2/hp2)) : vec3::Zero();
-    }
+    rotateIntoTangentPlane(hist, n);
     hist += vt*dt;
     const double FtMax = mu*FnPos;
     const vec3 Fs = -kt*hist;

@@ -28,6 +28,7 @@ Description
 #ifndef demRollingModels_H
 #define demRollingModels_H
 
+#include "demContactModels.H"
 #include "demSpecies.H"
 #include "demTypes.H"
 
@@ -93,18 +94,7 @@ struct rollingEPSD
         vec3& hist
     )
     {
-        // the stored torque into the current tangent plane, length kept
-        const double h2 = hist.squaredNorm();
-        if (h2 < 1e-280)
-        {
-            hist.setZero();
-        }
-        else
-        {
-            vec3 hp = hist - n*n.dot(hist);
-            const double hp2 = hp.squaredNorm();
-            hist = hp2 > 0 ? vec3(hp*std::sqrt(h2/hp2)) : vec3::Zero();
-        }
+        rotateIntoTangentPlane(hist, n);
         const double kr = p.kRollFactor*kn*rEff*rEff;
         hist -= (kr*dt)*wr;
         const double Mmax = p.muR*rEff*FnPos;

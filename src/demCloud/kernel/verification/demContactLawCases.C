@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 #include "demContactLawCases.H"
 #include "demSystem.H"
+#include "demVerificationSupport.H"
 
 #include <algorithm>
 #include <chrono>
@@ -13,31 +14,12 @@ namespace
 {
 using namespace Foam::dem;
 using Foam::dem::verification::result;
-using clk = std::chrono::steady_clock;
 
-const double d0 = 0.01, rho0 = 2500, E0 = 5e7, kn0 = 1e5, g0 = 9.81;
+using namespace Foam::dem::verification::support;
+using clk = Foam::dem::verification::support::clock;
+const double g0 = 9.81;
 
 double mass(double d = d0) { return rho0*pi*d*d*d/6; }
-
-double seconds(clk::time_point t0)
-{
-    return std::chrono::duration<double>(clk::now() - t0).count();
-}
-
-double rel(double a, double b)
-{
-    return std::abs(a - b)/std::max(std::abs(b), 1e-300);
-}
-
-void stamp(std::vector<result>& out, double secs, long steps, double dt)
-{
-    for (auto& q : out)
-    {
-        q.seconds = secs;
-        q.steps = steps;
-        q.dt = dt;
-    }
-}
 
 // One species and a rigid wall of the same e, mu, muR
 demSpeciesTable sceneTable
@@ -47,16 +29,8 @@ demSpeciesTable sceneTable
 {
     demSpeciesTable t;
     t.setContactOptions(o);
-    speciesParams s;
-    s.name = "sphere";
-    s.diameter = d0;
-    s.density = rho0;
-    s.youngsModulus = E0;
-    s.poissonRatio = 0.3;
-    s.restitution = e;
-    s.friction = mu;
+    speciesParams s = sphere("sphere", e, mu, m == contactModelType::linearSpringDashpot);
     s.rollingFriction = muR;
-    if (m == contactModelType::linearSpringDashpot) s.kn = kn0;
     t.addSpecies(s);
     wallMaterial w;
     w.name = "rigidPlane";
@@ -177,8 +151,7 @@ std::vector<result> Foam::dem::verification::slidingImpact
     out[3].measured = double(wrong);
     out[3].analytic = 0;
     out[3].error = double(wrong);
-    stamp(out, secs, steps, dt);
-    return out;
+    return stamped(out, secs, steps, dt);
 }
 
 
@@ -205,8 +178,7 @@ std::vector<result> Foam::dem::verification::dampedRestitution
     out[1].measured = ref;
     out[1].analytic = e;
     out[1].error = rel(ref, e);
-    stamp(out, secs, steps, tc/dtFraction);
-    return out;
+    return stamped(out, secs, steps, tc/dtFraction);
 }
 
 
@@ -249,8 +221,7 @@ std::vector<result> Foam::dem::verification::rollingToRest
     out[1].measured = tStop;
     out[1].analytic = T*(1 - 1e-3);   // the time at which v falls below 1e-3 v0
     out[1].error = rel(tStop, out[1].analytic);
-    stamp(out, secs, steps, dt);
-    return out;
+    return stamped(out, secs, steps, dt);
 }
 
 
@@ -294,8 +265,7 @@ std::vector<result> Foam::dem::verification::rollingIncline
         out[0].analytic = 0;
         out[0].error = out[0].measured;
     }
-    stamp(out, secs, n, dt);
-    return out;
+    return stamped(out, secs, n, dt);
 }
 
 
@@ -379,6 +349,5 @@ std::vector<result> Foam::dem::verification::heapAngle(double muR)
     out[0].measured = std::atan(H/R95)*180/pi;
     out[0].analytic = 0;
     out[0].error = 0;
-    stamp(out, secs, steps, dt);
-    return out;
+    return stamped(out, secs, steps, dt);
 }

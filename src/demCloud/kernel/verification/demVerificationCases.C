@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 #include "demVerificationCases.H"
 #include "demSystem.H"
+#include "demVerificationSupport.H"
 
 #include <chrono>
 #include <cmath>
@@ -11,53 +12,15 @@
 namespace
 {
 using namespace Foam::dem;
-using clk = std::chrono::steady_clock;
 using Foam::dem::verification::result;
 
-const double d0 = 0.01;       // diameter [m]
-const double rho0 = 2500;     // density
-const double kn0 = 1e5;       // linear stiffness [N/m]
-const double E0 = 5e7;        // Young's modulus for Hertz [Pa]
-
-double seconds(clk::time_point t0)
-{
-    return std::chrono::duration<double>(clk::now() - t0).count();
-}
-
-// every result of one case gets the run's wall time, steps and step
-std::vector<Foam::dem::verification::result> stamped
-(
-    std::vector<Foam::dem::verification::result> out,
-    double secs, long steps, double dt
-)
-{
-    for (auto& q : out)
-    {
-        q.seconds = secs;
-        q.steps = steps;
-        q.dt = dt;
-    }
-    return out;
-}
-
-double rel(double a, double b)
-{
-    return std::abs(a - b)/std::max(std::abs(b), 1e-300);
-}
+using namespace Foam::dem::verification::support;
+using clk = Foam::dem::verification::support::clock;
 
 demSpeciesTable makeTable(double e, double mu, bool linear)
 {
     demSpeciesTable t;
-    speciesParams s;
-    s.name = "glass";
-    s.diameter = d0;
-    s.density = rho0;
-    s.youngsModulus = E0;
-    s.poissonRatio = 0.3;
-    s.restitution = e;
-    s.friction = mu;
-    if (linear) s.kn = kn0;
-    t.addSpecies(s);
+    t.addSpecies(sphere("glass", e, mu, linear));
     wallMaterial w;
     w.name = "steel";
     w.youngsModulus = E0;

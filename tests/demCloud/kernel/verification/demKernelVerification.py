@@ -23,7 +23,7 @@ from collections import defaultdict
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "..", ".."))
 OUT = os.path.join(ROOT, "docs", "verification")
 FRACTIONS = [5, 10, 20, 50, 100, 200, 500]
-LAW_FRACTIONS = [10, 20, 50, 100, 200]
+LAW_FRACTIONS = [5, 10, 20, 50, 100, 200]
 
 
 def driver():
@@ -61,8 +61,11 @@ def main():
                                   + (["-laws"] if args.laws else [])
                                   + [str(f) for f in fractions], text=True)
     name = "contactLawsVerification" if args.laws else "demKernelVerification"
-    rows = []
+    rows, refused = [], []
     for line in out.splitlines():
+        if " refused: " in line:
+            refused.append(line.lstrip("# "))
+            continue
         if line.startswith("#") or not line.strip():
             continue
         c, q, n, dt, err, sec, steps, meas, an = line.split()
@@ -90,6 +93,12 @@ def main():
                     "max(|omega|, v_n/r)); seconds: fastest of %d wall-clock runs on this "
                     "machine, one core.\n\n" % args.repeats)
         f.write("![error vs run time](%s.png)\n\n" % name)
+        if refused:
+            f.write("Steps the stability check refuses (dt = t_c/N beyond a dashpot's explicit "
+                    "limit; not run):\n\n")
+            for r in refused:
+                f.write("- %s\n" % r.split(": time step")[0])
+            f.write("\n")
         f.write("| case | quantity | N | dt [s] | steps | measured | analytic | error | seconds |\n")
         f.write("|---|---|---:|---:|---:|---:|---:|---:|---:|\n")
         for r in rows:

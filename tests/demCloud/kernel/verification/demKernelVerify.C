@@ -13,6 +13,7 @@ Usage
     -laws: the contact-law benchmark set (demContactLawCases) instead
 \*---------------------------------------------------------------------------*/
 #include "demContactLawCases.H"
+#include "demErrors.H"
 #include "demVerificationCases.H"
 
 #include <algorithm>
@@ -67,9 +68,18 @@ int main(int argc, char** argv)
         std::fflush(stdout);
     };
     using R = std::vector<verification::result>;
+    // a step the stability check refuses (dt = t_c/N beyond a dashpot's limit)
+    // is reported as a comment line, not a point
     auto run = [&](const std::string& c, double N, const std::function<R()>& f)
     {
-        print(c, N, f(), f);
+        try
+        {
+            print(c, N, f(), f);
+        }
+        catch (const stabilityError& e)
+        {
+            std::printf("# %s N %g refused: %s\n", c.c_str(), N, e.what());
+        }
     };
     const auto ct = rollingModelType::constantTorque;
     const auto ep = rollingModelType::epsd;
@@ -116,20 +126,18 @@ int main(int argc, char** argv)
         for (const double e : {0.1, 0.5, 0.9, 1.0})
         {
             const std::string es = std::to_string(e).substr(0, 3);
-            print("wallImpact_lsd_e" + es, N, verification::normalImpactWall(lin, e, N),
-                [&]() { return verification::normalImpactWall(lin, e, N); });
-            print("pairImpact_lsd_e" + es, N, verification::normalImpactPair(lin, e, N),
-                [&]() { return verification::normalImpactPair(lin, e, N); });
+            run("wallImpact_lsd_e" + es, N, [&]() { return verification::normalImpactWall(lin, e, N); });
+            run("pairImpact_lsd_e" + es, N, [&]() { return verification::normalImpactPair(lin, e, N); });
         }
-        print("wallImpact_hertz_e1.0", N, verification::normalImpactWall(hz, 1.0, N), [&]() { return verification::normalImpactWall(hz, 1.0, N); });
-        print("oblique_sticking", N, verification::obliqueImpactWall(0.5, 0.5, N), [&]() { return verification::obliqueImpactWall(0.5, 0.5, N); });
-        print("oblique_sliding", N, verification::obliqueImpactWall(5.0, 0.1, N), [&]() { return verification::obliqueImpactWall(5.0, 0.1, N); });
-        print("resting", N, verification::restingColumn(1, N), [&]() { return verification::restingColumn(1, N); });
-        print("column5", N, verification::restingColumn(5, N), [&]() { return verification::restingColumn(5, N); });
-        print("freeFall", N, verification::freeFall(N), [&]() { return verification::freeFall(N); });
-        print("incline_rolling", N, verification::incline(20, 0.5, N), [&]() { return verification::incline(20, 0.5, N); });
-        print("incline_sliding", N, verification::incline(30, 0.05, N), [&]() { return verification::incline(30, 0.05, N); });
-        print("elasticGas_lsd", N, verification::elasticGasEnergy(lin, N, 3), [&]() { return verification::elasticGasEnergy(lin, N, 3); });
+        run("wallImpact_hertz_e1.0", N, [&]() { return verification::normalImpactWall(hz, 1.0, N); });
+        run("oblique_sticking", N, [&]() { return verification::obliqueImpactWall(0.5, 0.5, N); });
+        run("oblique_sliding", N, [&]() { return verification::obliqueImpactWall(5.0, 0.1, N); });
+        run("resting", N, [&]() { return verification::restingColumn(1, N); });
+        run("column5", N, [&]() { return verification::restingColumn(5, N); });
+        run("freeFall", N, [&]() { return verification::freeFall(N); });
+        run("incline_rolling", N, [&]() { return verification::incline(20, 0.5, N); });
+        run("incline_sliding", N, [&]() { return verification::incline(30, 0.05, N); });
+        run("elasticGas_lsd", N, [&]() { return verification::elasticGasEnergy(lin, N, 3); });
     }
     return 0;
 }
