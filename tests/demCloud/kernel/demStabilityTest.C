@@ -281,3 +281,19 @@ TEST(DemStability, NaNDetectedWithinTheStepWithParticleId)
     s2.addParticle(1, 0, 0.01, vec3(0, std::numeric_limits<double>::infinity(), 0));
     EXPECT_THROW(s2.initialise(1e-5), numericalError);
 }
+
+TEST(DemStability, NegativeSkinIsRefused)
+{
+    demSettings set;
+    set.skin = -1e-3;
+    try
+    {
+        set.validate();
+        FAIL() << "skin -1e-3 accepted";
+    }
+    catch (const parameterError& e)
+    {
+        EXPECT_EQ(e.keyword(), "skin");
+        EXPECT_NE(e.allowed().find("[0, inf)"), std::string::npos);
+    }
+}

@@ -129,6 +129,33 @@ Foam::dem::demSettings Foam::demCloud::readSettings() const
     s.skinFactor = dict_.getOrDefault<scalar>("skinFactor", 0.1);
     s.fluidDensity = dict_.getOrDefault<scalar>("fluidDensity", 0);
     s.coordinationNumber = dict_.getOrDefault<scalar>("coordinationNumber", 1);
+    // kernel settings with their defaults (docs/dem-kernel.md)
+    s.skin = dict_.getOrDefault<scalar>("skin", 0);
+    s.maxInitialOverlap = dict_.getOrDefault<scalar>("maxInitialOverlap", s.maxInitialOverlap);
+    s.reorderInterval = dict_.getOrDefault<label>("reorderInterval", 0);
+    s.checkFinite = dict_.getOrDefault<bool>("checkFinite", true);
+    // false: faster pair sums, but results then depend on the decomposition
+    s.deterministicSum = dict_.getOrDefault<bool>("deterministicSum", true);
+    if (s.reorderInterval != 0 && Pstream::parRun())
+    {
+        // the processor exchange keeps per-particle state in storage order
+        FatalIOErrorInFunction(dict_)
+            << "Keyword 'reorderInterval' = " << s.reorderInterval << " is not supported in "
+            << "parallel runs: allowed 0 with -parallel (serial runs: [0, inf))"
+            << exit(FatalIOError);
+    }
+    if (s.reorderInterval < 0)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Keyword 'reorderInterval' = " << s.reorderInterval
+            << " is out of range: allowed range [0, inf) (0: never)" << exit(FatalIOError);
+    }
+    if (!s.deterministicSum && Pstream::parRun())
+    {
+        WarningInFunction
+            << "deterministicSum no: the pair forces are summed in list order, so this "
+            << "run is not bitwise equal to the serial one" << endl;
+    }
     try
     {
         s.validate();
@@ -218,6 +245,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
             "cloudName", "contactModel", "timeStep", "timeStepRatio", "autoSubStep",
             "skinFactor", "fluidDensity", "fluidStepMultiple", "characteristicVelocity",
             "coordinationNumber", "periodic", "haloWidth", "checkParticlesEveryStep",
+            "skin", "maxInitialOverlap", "reorderInterval", "checkFinite", "deterministicSum",
             "tangentialDamping", "clipNormalForce", "rollingModel", "rollingDampingRatio",
             "wallPairRule", "wallPairs", "contactOutput", "snapshots", "graphics",
             "species", "wallMaterials", "walls", "insertion", "coupling"

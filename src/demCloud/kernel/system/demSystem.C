@@ -20,7 +20,12 @@ void Foam::dem::demSettings::validate() const
     {
         throw parameterError("gravity", "non-finite vector", "finite vector", "DEM settings");
     }
-    if (std::isnan(skin) || (skin <= 0 && (!std::isfinite(skinFactor) || !(skinFactor > 0))))
+    if (!std::isfinite(skin) || skin < 0)
+    {
+        throw parameterError("skin", skin, "[0, inf) (0: skinFactor times the largest diameter)",
+            "DEM settings");
+    }
+    if (skin <= 0 && (!std::isfinite(skinFactor) || !(skinFactor > 0)))
     {
         throw parameterError("skinFactor", skinFactor, "> 0 (or give skin > 0)", "DEM settings");
     }

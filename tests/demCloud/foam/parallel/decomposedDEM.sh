@@ -3,7 +3,8 @@
 # particles crossing processor patches and the corner where four processors meet)
 # run for 2,500 DEM steps serially and on N processors with every DEM step's particle
 # count, mass and id set checked; after reconstructPar the trajectories must agree with
-# the serial run (the test asserts the agreement that docs/parallel.md states).
+# the serial run (the test asserts the agreement that docs/parallel.md states), the
+# serial run with Morton reordering of its storage on.
 # With DEM_ROLLING=epsd (or constantTorque) the box has rolling resistance and writes its
 # contacts: the processors' contact files together must equal the serial one, each pair once.
 #   decomposedDEM.sh N
@@ -16,6 +17,9 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/demTest-parallelDEM-XXXXXX")
 trap '[ -n "${DEM_KEEP_TEST_CASES:-}" ] || rm -rf "$work"' EXIT
 
 demBoxCase "$work/serial" ${END:-0.05} ${END:-0.05}
+# the serial run reorders its storage along a Morton curve every 3 list builds: results
+# must not depend on the storage order either
+sed -i 's/^timeStep /reorderInterval 3;\ntimeStep /' "$work/serial/constant/demCloudProperties"
 runIn "$work/serial" blockMesh
 runIn "$work/serial" demInsertParticles
 runIn "$work/serial" demParticleFoam
@@ -29,6 +33,10 @@ runIn "$work/parallel" demInsertParticles
 runIn "$work/parallel" decomposePar
 runParallel "$work/parallel" "$np" demParticleFoam
 runIn "$work/parallel" reconstructPar -latestTime
+# the particles must have crossed processor patches (the master's count at the last write)
+migrated=$(grep -o '[0-9]* migrations' "$work/parallel/log.demParticleFoam" | tail -1 | cut -d' ' -f1)
+echo "migrations on the master processor: ${migrated:-none}"
+[ "${migrated:-0}" -ge 10 ] || { echo "FAIL: fewer than 10 migrations: the test does not test migration"; exit 1; }
 
 "$DEM_PYTHON" - "$work/serial" "$work/parallel" <<'PY'
 import sys, os
@@ -79,3 +87,12 @@ fi
 grep -q "Keyword 'haloWidth' = 0.001 is out of range: allowed range \[" "$work/parallel/log.badHalo" \
     || { echo "FAIL: no clear haloWidth error:"; grep -A3 FATAL "$work/parallel/log.badHalo" | head; exit 1; }
 echo "haloWidth 0.001 refused as expected"
+
+# Morton reordering is refused in parallel runs (the exchange keeps per-particle state)
+sed -i 's/^haloWidth 0.001;/reorderInterval 3;/' "$work/parallel/constant/demCloudProperties"
+if ( cd "$work/parallel" && mpirun -np "$np" --oversubscribe demParticleFoam -parallel > log.badReorder 2>&1 ); then
+    echo "FAIL: reorderInterval 3 was accepted in parallel"; exit 1
+fi
+grep -q "Keyword 'reorderInterval' = 3 is not supported in parallel runs" "$work/parallel/log.badReorder" \
+    || { echo "FAIL: no clear reorderInterval error:"; grep -A3 FATAL "$work/parallel/log.badReorder" | head; exit 1; }
+echo "reorderInterval 3 refused in parallel as expected"
