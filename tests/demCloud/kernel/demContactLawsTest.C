@@ -43,6 +43,25 @@ TEST(DemContactLaws, FrictionOpposesTheSlipAtEveryStepOfSlidingAndSpinningImpact
     }
 }
 
+TEST(DemContactLaws, UnequalSpheresSlideWithFrictionAgainstTheSlipAndConserveMomentum)
+{
+    for (const auto m : {lin, hz})
+    {
+        for (const double e : {0.25, 0.5})
+        {
+            const auto r = unequalSpheresImpact(m, e, 0.3, 20);
+            const std::string at = contactModelName(m) + " e " + std::to_string(e);
+            EXPECT_EQ(r[2].measured, 0.0) << at;
+            EXPECT_LT(r[1].measured, -0.999) << at;
+            EXPECT_NEAR(r[0].measured, 0.3, 1e-9) << at;
+            EXPECT_LT(r[3].measured, 1e-12) << at;
+            // the lever arm is the radius, not r - delta/2: L changes by about
+            // delta/(r1 + r2) of the friction's moment (docs/dem-kernel.md)
+            EXPECT_LT(r[4].measured, 2e-3) << at;
+        }
+    }
+}
+
 TEST(DemContactLaws, ClippedNormalForceGivesAnImpulseRatioOfMu)
 {
     for (const auto m : {lin, hz})

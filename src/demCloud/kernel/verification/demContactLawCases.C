@@ -155,6 +155,93 @@ std::vector<result> Foam::dem::verification::slidingImpact
 }
 
 
+std::vector<result> Foam::dem::verification::unequalSpheresImpact
+(
+    contactModelType m, double e, double mu, double dtFraction
+)
+{
+    const contactOptions o;
+    const demSpeciesTable t = sceneTable(m, e, mu, 0, o);
+    const double d1 = d0, d2 = 0.5*d0, r1 = 0.5*d1, r2 = 0.5*d2;
+    const double m1 = mass(d1), m2 = mass(d2), mEff = m1*m2/(m1 + m2);
+    const double vn = 1.0, vt = 3.0;
+    const pairParams& p = t.pair(0, 0);
+    const double tc = m == contactModelType::linearSpringDashpot
+        ? linearContactDuration(p.kn, p.etaNFactor*std::sqrt(mEff), mEff)
+        : hertzContactDuration(p.Estar, r1*r2/(r1 + r2), mEff, vn);
+    const double dt = tc/dtFraction;
+    demSystem sys(t, sceneSettings(m, vec3::Zero()));
+    const double gap = 0.2*vn*dt + 1e-9;
+    // sphere 2 approaches along -x and slides along +y, spinning about z
+    sys.addParticle(1, 0, d1, vec3::Zero());
+    sys.addParticle(2, 0, d2, vec3(r1 + r2 + gap, 0, 0), vec3(-vn, vt, 0), vec3(0, 0, 40));
+    const auto t0 = clk::now();
+    sys.initialise(dt);
+    sys.setContactRecording(true);
+    const auto& P = sys.particles();
+    auto momentum = [&]()
+    {
+        vec3 p0 = vec3::Zero(), L = vec3::Zero();
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            p0 += P.mass[i]*P.v[i];
+            L += P.mass[i]*P.x[i].cross(P.v[i]) + P.inertia[i]*P.omega[i];
+        }
+        return std::make_pair(p0, L);
+    };
+    const auto before = momentum();
+    double JnPos = 0, Jt = 0, worst = -1;
+    long wrong = 0, steps = 0;
+    bool touched = false;
+    while (steps < 10000000)
+    {
+        sys.step();
+        ++steps;
+        for (const contactRecord& c : sys.contactRecords())
+        {
+            touched = true;
+            JnPos += std::max(c.Fn, 0.0)*dt;
+            Jt += c.Ft.norm()*dt;
+            // slip of a's contact point relative to b's (a: the lower id, sphere 1)
+            const std::size_t a = P.id[0] == c.a ? 0 : 1, b = 1 - a;
+            const vec3 vr = P.v[a] - P.v[b] - (P.radius[a]*P.omega[a] + P.radius[b]*P.omega[b]).cross(c.normal);
+            const vec3 vs = vr - vr.dot(c.normal)*c.normal;
+            if (vs.norm() > 1e-9 && c.Ft.norm() > 0)
+            {
+                const double cosA = c.Ft.dot(vs)/(c.Ft.norm()*vs.norm());
+                worst = std::max(worst, cosA);
+                if (cosA > 1e-12) ++wrong;
+            }
+        }
+        if (touched && sys.contactRecords().empty()) break;
+    }
+    const double secs = seconds(t0);
+    const auto after = momentum();
+    std::vector<result> out(5);
+    out[0].name = "frictionOverRepulsiveImpulse";
+    out[0].measured = Jt/JnPos;
+    out[0].analytic = mu;
+    out[0].error = rel(out[0].measured, mu);
+    out[1].name = "worstCosFrictionSlip";
+    out[1].measured = worst;
+    out[1].analytic = -1;
+    out[1].error = std::abs(worst + 1);
+    out[2].name = "wrongSignSteps";
+    out[2].measured = double(wrong);
+    out[2].analytic = 0;
+    out[2].error = double(wrong);
+    out[3].name = "linearMomentumError";
+    out[3].measured = (after.first - before.first).norm()/(m2*std::hypot(vn, vt));
+    out[3].analytic = 0;
+    out[3].error = out[3].measured;
+    out[4].name = "angularMomentumError";
+    out[4].measured = (after.second - before.second).norm()/(m2*std::hypot(vn, vt)*(r1 + r2));
+    out[4].analytic = 0;
+    out[4].error = out[4].measured;
+    return stamped(out, secs, steps, dt);
+}
+
+
 std::vector<result> Foam::dem::verification::dampedRestitution
 (
     contactModelType m, double e, double dtFraction, bool clip

@@ -33,6 +33,13 @@ std::vector<result> slidingImpact
     contactModelType m, double e, double mu, double spin, bool clip, double dtFraction
 );
 
+//- Oblique impact of two unequal spheres (d and d/2, same material) in gross
+//  sliding, the small one spinning: the same friction measures as
+//  slidingImpact (over the repulsive impulse, worst cos, wrong-sign steps)
+//  plus the pair's linear momentum error (exact) and angular momentum error
+//  (of order delta/(r1 + r2): the lever arm is the radius, not r - delta/2)
+std::vector<result> unequalSpheresImpact(contactModelType m, double e, double mu, double dtFraction);
+
 //- Normal impact on a rigid plane with damping: restitution against the
 //  model's numerically converged value (dt = t_c/4000) and against e
 //  (clip: with clipNormalForce, which raises the restitution above e)

@@ -117,7 +117,8 @@ def main():
         for (c, q), rs in sorted(series.items()):
             # no reference to converge to: the heap angles, the law's own e, the
             # unclipped net-impulse ratio (a property of the law, not an error)
-            if args.laws and (c.startswith("heap") or q in ("convergedVsInput", "wrongSignSteps")
+            if args.laws and (c.startswith("heap") or q in ("convergedVsInput", "wrongSignSteps",
+                                                             "angularMomentumError")
                               or (q == "frictionOverNetImpulse" and "Clip" not in c)):
                 continue
             impacts = ("Impact" in c or "oblique" in c) if not args.laws else \

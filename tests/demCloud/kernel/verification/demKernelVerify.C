@@ -94,6 +94,12 @@ int main(int argc, char** argv)
             run("backspin_hertz_e" + es, N, [&]() { return verification::slidingImpact(hz, e, 0.3, 3, false, N); });
             run("backspinClip_hertz_e" + es, N, [&]() { return verification::slidingImpact(hz, e, 0.3, 3, true, N); });
         }
+        for (const double e : {0.25, 0.5})
+        {
+            const std::string es = std::to_string(e).substr(0, 4);
+            run("unequal_lsd_e" + es, N, [&]() { return verification::unequalSpheresImpact(lin, e, 0.3, N); });
+            run("unequal_hertz_e" + es, N, [&]() { return verification::unequalSpheresImpact(hz, e, 0.3, N); });
+        }
         for (const double e : {0.1, 0.3, 0.5, 0.7, 0.9})
         {
             const std::string es = std::to_string(e).substr(0, 3);
