@@ -201,6 +201,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     snapshots_(),
     snapshotInterval_(0),
     nextSnapshot_(GREAT),
+    graphics_(),
     restartForces_(false),
     clock_(),
     wallTime_(0),
@@ -237,6 +238,24 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
             )
         );
         nextSnapshot_ = t + snapshotInterval_;
+    }
+    if (dict_.found("graphics"))
+    {
+        wordList names(species_.size());
+        scalarList diameters(species_.size());
+        forAll(names, i)
+        {
+            names[i] = species_[i].name;
+            diameters[i] = species_[i].diameter;
+        }
+        graphics_.reset
+        (
+            new demGraphicsFeed
+            (
+                mesh_, dict_.subDict("graphics"), timeStep_, cloudName_,
+                names, diameters
+            )
+        );
     }
 
     if (Pstream::parRun())
@@ -309,9 +328,33 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
             << ": " << err.what() << exit(FatalError);
     }
 
-    if (snapshots_)
+    writeFrames(true);
+}
+
+
+void Foam::demCloud::writeFrames(bool start)
+{
+    const scalar t = mesh_.time().value();
+    const bool snapshot =
+        snapshots_ && (start || t >= nextSnapshot_ - 1e-6*snapshotInterval_);
+    const bool frame =
+        graphics_ && (start || graphics_->due(t, mesh_.time().deltaTValue()));
+    if (!snapshot && !frame)
     {
-        snapshots_->write(columns(false), mesh_.time().value());
+        return;
+    }
+    const demParticleColumns c(columns(false));
+    if (frame)
+    {
+        graphics_->post(c, nParticlesGlobal(), t);
+    }
+    if (snapshot)
+    {
+        snapshots_->write(c, t);
+        while (!start && nextSnapshot_ <= t + 1e-6*snapshotInterval_)
+        {
+            nextSnapshot_ += snapshotInterval_;
+        }
     }
 }
 
@@ -372,15 +415,7 @@ void Foam::demCloud::evolve()
     wallTime_ += clock_.elapsedTime() - t0;
     simulatedSinceStart_ += deltaT;
 
-    const scalar t = mesh_.time().value();
-    if (snapshots_ && t >= nextSnapshot_ - 1e-6*snapshotInterval_)
-    {
-        snapshots_->write(columns(false), t);
-        while (nextSnapshot_ <= t + 1e-6*snapshotInterval_)
-        {
-            nextSnapshot_ += snapshotInterval_;
-        }
-    }
+    writeFrames(false);
 }
 
 
@@ -460,4 +495,8 @@ void Foam::demCloud::write()
             << exchange_->nRebuilds() << " rebuilds";
     }
     Info<< endl;
+    if (graphics_)
+    {
+        graphics_->report();
+    }
 }

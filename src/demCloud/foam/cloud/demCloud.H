@@ -39,14 +39,21 @@ Description
     {                                     // over the mesh's extent (cyclic
         directions  (z);                  // ends; not decomposed across)
     }
-    snapshots                             // optional: the "graphic process"
-    {
+    graphics                              // optional: frames for the
+    {                                     // graphic process
+        interval    100;                  // DEM steps between frames
+    }                                     // (demGraphicsSettings.H)
+    snapshots                             // optional: ASCII VTK written by
+    {                                     // the solver itself
         interval    0.02;                 // simulated s between snapshots
     }
     \endverbatim
 
-    Snapshots (VTK PolyData + a ParaView .pvd collection, demSnapshotWriter)
-    go to VTK/<cloudName>Snapshots while the run goes.
+    Graphics frames (demGraphicsFeed: handed to a background thread, drawn
+    by the separate program demGraphicProcess) go to
+    postProcessing/demGraphics/frames. Snapshots (VTK PolyData + a ParaView
+    .pvd collection, demSnapshotWriter, written synchronously) go to
+    VTK/<cloudName>Snapshots while the run goes.
 
     Log lines at every write: simulated time, DEM steps done, particles,
     contacts, kinetic energy, wall time per simulated second and the
@@ -67,6 +74,7 @@ SourceFiles
 #include "demProcessorExchange.H"
 #include "demWallPatches.H"
 #include "demSnapshotWriter.H"
+#include "demGraphicsFeed.H"
 
 #include <memory>
 #include <vector>
@@ -96,6 +104,9 @@ class demCloud
         scalar snapshotInterval_;
         scalar nextSnapshot_;
 
+        //- Frames for the graphic process (absent unless 'graphics' is given)
+        std::unique_ptr<demGraphicsFeed> graphics_;
+
         //- Read forces of the last evaluation with the particles (restart)
         bool restartForces_;
 
@@ -114,6 +125,9 @@ class demCloud
 
         //- Particles of the cloud at the current time into the system
         void readParticles();
+
+        //- The graphics frame and the snapshot due at the current time
+        void writeFrames(bool start);
 
 
 public:

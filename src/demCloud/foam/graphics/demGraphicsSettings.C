@@ -1,0 +1,115 @@
+/*---------------------------------------------------------------------------*\
+    demFoam: CFD-DEM for OpenFOAM v1912
+    License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "demGraphicsSettings.H"
+#include "demSpeciesDict.H"
+
+#include <cmath>
+
+namespace
+{
+
+const Foam::wordList allowedKeywords
+({
+    "interval", "timeInterval", "fluidSlice", "slicePoint", "sliceNormal",
+    "axis", "outline", "colours"
+});
+
+
+Foam::word oneOf
+(
+    const Foam::dictionary& dict,
+    const Foam::word& keyword,
+    const Foam::word& deflt,
+    const Foam::wordList& allowed
+)
+{
+    using namespace Foam;
+    const word w = dict.getOrDefault<word>(keyword, deflt);
+    if (!allowed.found(w))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword '" << keyword << "' = " << w << " is not allowed;"
+            << " allowed: " << allowed << exit(FatalIOError);
+    }
+    return w;
+}
+
+} // End anonymous namespace
+
+
+Foam::demGraphicsSettings Foam::readDemGraphicsSettings(const dictionary& dict)
+{
+    // a misspelt keyword would silently give the defaults
+    for (const entry& e : dict)
+    {
+        if (!allowedKeywords.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown keyword '" << e.keyword() << "' in graphics;"
+                << " allowed: " << allowedKeywords << exit(FatalIOError);
+        }
+    }
+
+    demGraphicsSettings s;
+    const bool hasSteps = dict.found("interval");
+    const bool hasTime = dict.found("timeInterval");
+    if (hasSteps && hasTime)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Give one of 'interval' (DEM steps) or 'timeInterval'"
+            << " (simulated seconds), not both" << exit(FatalIOError);
+    }
+    if (hasTime)
+    {
+        s.interval = 0;
+        s.timeInterval = readPositiveScalar(dict, "timeInterval");
+    }
+    else if (hasSteps)
+    {
+        const scalar n = dict.get<scalar>("interval");
+        if (!(n >= 1) || !std::isfinite(n) || n != std::round(n) || n > labelMax)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Keyword 'interval' = " << n << " is out of range: allowed"
+                << " a whole number of DEM steps in [1, " << labelMax << "]"
+                << exit(FatalIOError);
+        }
+        s.interval = label(n);
+    }
+
+    s.fluidSlice = dict.getOrDefault<bool>("fluidSlice", true);
+    s.hasSlicePoint = dict.readIfPresent("slicePoint", s.slicePoint);
+    dict.readIfPresent("sliceNormal", s.sliceNormal);
+    if (mag(s.sliceNormal) < VSMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'sliceNormal' = " << s.sliceNormal << " is out of"
+            << " range: allowed any vector of non-zero length"
+            << exit(FatalIOError);
+    }
+    s.sliceNormal /= mag(s.sliceNormal);
+
+    s.axis = oneOf(dict, "axis", "z", wordList({"x", "y", "z"}));
+    s.outline = oneOf(dict, "outline", "box", wordList({"cylinder", "box"}));
+
+    if (dict.found("colours"))
+    {
+        const dictionary& cd = dict.subDict("colours");
+        for (const entry& e : cd)
+        {
+            const vector c = cd.get<vector>(e.keyword());
+            if (cmptMin(c) < 0 || cmptMax(c) > 1)
+            {
+                FatalIOErrorInFunction(cd)
+                    << "Keyword '" << e.keyword() << "' = " << c << " is out"
+                    << " of range: allowed (r g b) with each in [0, 1]"
+                    << exit(FatalIOError);
+            }
+            s.colours.set(e.keyword(), c);
+        }
+    }
+    return s;
+}
