@@ -9,7 +9,7 @@ include(cmake/demTests.cmake)
 set(DEM_TESTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # Each area registers its own tests; folders mirror the source tree.
-foreach(area harness demCloud/kernel demCloud/foam demCloud/coupling demFluid bfcMesh applications applications/postProcessing verification)
+foreach(area harness demCloud/kernel demCloud/foam demCloud/coupling demFluid bfcMesh applications applications/postProcessing applications/graphics verification)
     if(EXISTS "${DEM_TESTS_DIR}/${area}/CMakeLists.txt")
         add_subdirectory(${area})
     endif()

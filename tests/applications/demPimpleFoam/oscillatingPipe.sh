@@ -132,3 +132,29 @@ if len(rows):
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
 PY
+
+# The graphics frames of the coupled run (no graphic process here, so they stay in the
+# spool): every frame complete (all processors' pieces, the solver's count), and after the
+# start the liquid's slice on the plane x = 0 (cells cut by it, U flowing, alphac in (0, 1])
+PYTHONPATH="$DEM_PROJECT_DIR/applications/utilities/postProcessing/demGraphicProcess" \
+    "$DEM_PYTHON" - "$c/postProcessing/demGraphics/frames" "$np" <<'PY'
+import sys
+import numpy as np
+from demGraphicsSpoolReader import Frame, Piece, Spool
+spool, np_ = Spool(sys.argv[1]), int(sys.argv[2])
+frames = spool.scan()
+ok = sorted(frames) == [0, 1, 2, 3] and all(len(p) == np_ for p in frames.values())
+print(("ok:   " if ok else "FAIL: ") + "frames %s with %s pieces" % (sorted(frames), [len(p) for p in frames.values()]))
+for k in sorted(frames):
+    f = Frame([Piece(p) for p in frames[k].values()])
+    uz = f.sliceU[:, 2] if len(f.sliceU) else np.zeros(1)
+    good = f.complete() and f.nParticles == 300 and (k == 0 or (
+        len(f.sliceAlpha) > 50 and np.abs(f.sliceCentre[:, 0]).max() < 0.005
+        and 0 < f.sliceAlpha.min() and f.sliceAlpha.max() <= 1 and uz.mean() > 0.5))
+    print(("ok:   " if good else "FAIL: ") + "frame %d: %d particles (solver %d), %d slice cells, "
+          "alphac %.3f..%.3f, mean Uz %.3f m/s" % (k, f.nParticles, f.nGlobal, len(f.sliceAlpha),
+          f.sliceAlpha.min() if len(f.sliceAlpha) else 0, f.sliceAlpha.max() if len(f.sliceAlpha) else 0,
+          uz.mean()))
+    ok = ok and good
+sys.exit(0 if ok else 1)
+PY

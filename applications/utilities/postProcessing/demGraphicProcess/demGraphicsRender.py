@@ -123,10 +123,14 @@ class Renderer:
         # liquid speed on the slice plane, behind the particles of the side view
         self.sliceLut = vtk.vtkLookupTable()
         self.sliceLut.SetHueRange(0.6, 0.0)
-        self.sliceLut.SetSaturationRange(0.35, 0.35)
+        self.sliceLut.SetSaturationRange(0.6, 0.6)
         self.sliceLut.Build()
+        # cells on both sides of the plane give twin centres once projected: merged
+        clean = vtk.vtkCleanPolyData()
+        clean.SetInputData(self.slice)
+        clean.SetTolerance(1e-4)
         tri = vtk.vtkDelaunay2D()
-        tri.SetInputData(self.slice)
+        tri.SetInputConnection(clean.GetOutputPort())
         tri.SetProjectionPlaneMode(2)       # best-fitting plane
         self.sliceMapper = vtk.vtkPolyDataMapper()
         self.sliceMapper.SetInputConnection(tri.GetOutputPort())
@@ -213,7 +217,6 @@ class Renderer:
             t.GetTextProperty().SetColor(*self.colours[i])
             t.GetTextProperty().SetFontSize(20)
             t.GetTextProperty().BoldOn()
-            t.SetPosition(width - 190 * (len(description["species"]) - i), 18)
             banner.AddActor2D(t)
             self.legend.append((s["name"], t))
         self.caseTitle = title or description.get("case", "")
@@ -241,7 +244,11 @@ class Renderer:
 
         if len(frame.sliceAlpha):
             sp = vtk.vtkPoints()
-            sp.SetData(numpy_support.numpy_to_vtk(np.ascontiguousarray(frame.sliceCentre), deep=1))
+            # onto the plane (the cells' centres lie on both sides of it)
+            c = np.array(frame.sliceCentre)
+            n = np.array(self.d.get("sliceNormal", [1.0, 0.0, 0.0]))
+            c -= np.outer((c - c.mean(axis=0)) @ n, n)
+            sp.SetData(numpy_support.numpy_to_vtk(c, deep=1))
             self.slice.SetPoints(sp)
             mag = numpy_support.numpy_to_vtk(np.linalg.norm(frame.sliceU, axis=1), deep=1)
             mag.SetName("magU")
@@ -259,9 +266,15 @@ class Renderer:
         self.title.SetInput("%s    t = %.4f s    (frame %d, DEM step %d, %d particles)"
                             % (self.caseTitle, frame.time, frame.index, frame.step,
                                frame.nParticles))
+        # the species present, right-aligned (a case may define species it does not use)
         counts = np.bincount(frame.speciesId, minlength=len(self.legend))
+        shown = [i for i in range(len(self.legend)) if counts[i]]
+        width = self.window.GetSize()[0]
         for i, (name, t) in enumerate(self.legend):
-            t.SetInput("%s: %d" % (name, counts[i]))
+            t.SetVisibility(i in shown)
+            if i in shown:
+                t.SetInput("%s: %d" % (name, counts[i]))
+                t.SetPosition(width - 190 * (len(shown) - shown.index(i)), 18)
 
     def render(self, frame, path):
         """Draw the frame into the PNG file 'path' (written atomically)."""

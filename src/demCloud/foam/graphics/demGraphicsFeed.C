@@ -50,6 +50,7 @@ std::string caseDescription
         << "  \"timeInterval\": " << s.timeInterval << ",\n"
         << "  \"axis\": \"" << s.axis.c_str() << "\",\n"
         << "  \"outline\": \"" << s.outline.c_str() << "\",\n"
+        << "  \"sliceNormal\": " << jsonVector(s.sliceNormal) << ",\n"
         << "  \"boundsMin\": " << jsonVector(bb.min()) << ",\n"
         << "  \"boundsMax\": " << jsonVector(bb.max()) << ",\n"
         << "  \"species\": [";

@@ -91,13 +91,15 @@ TEST(demGraphicsSpool, stalledWriterCoalescesFramesAndTheSolverNeverWaits)
     // the sink stands for a disk or consumer that stalls until released
     std::mutex m;
     std::condition_variable cv;
-    bool release = false;
+    bool entered = false, release = false;
     std::vector<std::int64_t> written;
     demGraphicsSpool spool
     (
         [&](const demGraphicsFrame& f)
         {
             std::unique_lock<std::mutex> lock(m);
+            entered = true;
+            cv.notify_all();
             cv.wait(lock, [&] { return release; });
             written.push_back(f.index);
             return true;
@@ -117,13 +119,9 @@ TEST(demGraphicsSpool, stalledWriterCoalescesFramesAndTheSolverNeverWaits)
         );
         if (k == 0)
         {
-            // let the writer take frame 0 and block in the sink
-            for (int i = 0; i < 200 && spool.count().submitted == 1; ++i)
-            {
-                std::this_thread::sleep_for(std::chrono::milliseconds(5));
-                std::lock_guard<std::mutex> lock(m);
-            }
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            // the writer has taken frame 0 and blocks in the sink
+            std::unique_lock<std::mutex> lock(m);
+            cv.wait(lock, [&] { return entered; });
         }
     }
     // a submit is a swap under a mutex: far below a millisecond, even stalled
