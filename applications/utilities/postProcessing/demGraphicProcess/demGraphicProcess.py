@@ -82,7 +82,7 @@ def makeMovie(pngDir, movie, fps):
         log("no ffmpeg on PATH (apt-get install ffmpeg): no movie")
         return False
     tmp = movie + ".tmp.mp4"
-    cmd = [ffmpeg, "-y", "-loglevel", "error", "-framerate", str(fps),
+    cmd = [ffmpeg, "-y", "-loglevel", "error", "-threads", "1", "-framerate", str(fps),
            "-pattern_type", "glob", "-i", os.path.join(pngDir, "frame_*.png"),
            "-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-pix_fmt", "yuv420p"]
     for codec in (["-c:v", "libx264", "-crf", "23"], ["-c:v", "mpeg4", "-q:v", "4"]):

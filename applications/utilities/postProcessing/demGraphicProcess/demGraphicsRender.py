@@ -104,8 +104,8 @@ class Renderer:
 
         sphere = vtk.vtkSphereSource()
         sphere.SetRadius(0.5)
-        sphere.SetThetaResolution(14)
-        sphere.SetPhiResolution(10)
+        sphere.SetThetaResolution(12)
+        sphere.SetPhiResolution(8)
         for r in views:
             m = vtk.vtkGlyph3DMapper()
             m.SetInputData(self.points)
@@ -223,7 +223,9 @@ class Renderer:
         self.toImage = vtk.vtkWindowToImageFilter()
         self.toImage.SetInput(self.window)
         self.toImage.ReadFrontBufferOff()
+        self.toImage.ShouldRerenderOff()    # render() has just drawn it
         self.png = vtk.vtkPNGWriter()
+        self.png.SetCompressionLevel(3)     # a third of the encoding time of 9, 10 % larger
         self.png.SetInputConnection(self.toImage.GetOutputPort())
 
     def _update(self, frame):
