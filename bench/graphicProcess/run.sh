@@ -38,6 +38,8 @@ coeffs          { n (2 1 1); }
 DICT
 ( cd "$base" && decomposePar > log.decomposePar 2>&1 )
 
+solverFailed() { echo "demParticleFoam failed in $1:" >&2; tail -20 "$1/log.demParticleFoam" >&2; exit 1; }
+
 # one run: prints the solver's wall time [s]
 runOnce() {
     local mode=$1 np=$2 c=$work/run
@@ -58,9 +60,10 @@ runOnce() {
     local t0 t1
     t0=$(date +%s.%N)
     if [ "$np" = 1 ]; then
-        ( cd "$c" && demParticleFoam > log.demParticleFoam 2>&1 )
+        ( cd "$c" && demParticleFoam > log.demParticleFoam 2>&1 ) || solverFailed "$c"
     else
-        ( cd "$c" && mpirun -np "$np" --oversubscribe demParticleFoam -parallel > log.demParticleFoam 2>&1 )
+        ( cd "$c" && mpirun -np "$np" --oversubscribe demParticleFoam -parallel \
+            > log.demParticleFoam 2>&1 ) || solverFailed "$c"
     fi
     t1=$(date +%s.%N)
     if [ -n "$gp" ]; then

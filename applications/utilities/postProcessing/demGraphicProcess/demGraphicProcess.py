@@ -124,6 +124,10 @@ def main():
     while desc is None:
         desc = spool.description()
         if desc is None:
+            if args.parent and not alive(args.parent):
+                log("ERROR: the launching process %d has ended before the solver wrote"
+                    " demGraphics.json" % args.parent)
+                return 1
             if args.idle_timeout and time.time() - started > args.idle_timeout:
                 log("ERROR: no case description (demGraphics.json) after %g s" % args.idle_timeout)
                 return 1
@@ -243,6 +247,12 @@ def main():
         movie = os.path.join(out, "movie.mp4")
         if makeMovie(pngDir, movie, args.fps):
             log("movie %s: %d frames at %d fps" % (movie, len(table.rows), args.fps))
+    if table.rows:
+        state = subprocess.run([sys.executable, os.path.join(os.path.dirname(__file__),
+                                "demGraphicsParaViewState.py"), out],
+                               capture_output=True, text=True)
+        log("ParaView state: paraview --state=%s" % state.stdout.strip() if state.returncode == 0
+            else "no ParaView state (paraview.simple: %s)" % state.stderr.strip()[-200:])
     log("End (%.1f s)" % (time.time() - started))
     return 2 if mismatched else 0
 

@@ -30,6 +30,7 @@ std::string jsonVector(const Foam::vector& v)
 std::string caseDescription
 (
     const Foam::fvMesh& mesh,
+    const Foam::boundBox& bb,
     const Foam::demGraphicsSettings& s,
     Foam::scalar timeStep,
     const Foam::word& cloudName,
@@ -38,7 +39,6 @@ std::string caseDescription
 )
 {
     using namespace Foam;
-    const boundBox bb(mesh.points(), true);
     std::ostringstream os;
     os  << std::setprecision(17)
         << "{\n  \"format\": \"demGraphics 1\",\n"
@@ -102,6 +102,8 @@ Foam::demGraphicsFeed::demGraphicsFeed
     spool_()
 {
     const scalar t = mesh_.time().value();
+    // collective: every processor, before the master alone writes
+    const boundBox bounds(mesh_.points(), true);
     mkDir(dir_);
     if (Pstream::master())
     {
@@ -111,7 +113,8 @@ Foam::demGraphicsFeed::demGraphicsFeed
             dir_, "demGraphics.json",
             caseDescription
             (
-                mesh_, settings_, timeStep_, cloudName, speciesNames, diameters
+                mesh_, bounds, settings_, timeStep_, cloudName, speciesNames,
+                diameters
             )
         );
     }
@@ -120,7 +123,7 @@ Foam::demGraphicsFeed::demGraphicsFeed
         const point p0 =
             settings_.hasSlicePoint
           ? settings_.slicePoint
-          : boundBox(mesh_.points(), true).centre();
+          : bounds.centre();
         const vector& n = settings_.sliceNormal;
         DynamicList<label> cut;
         const pointField& pts = mesh_.points();
