@@ -11,6 +11,7 @@
 # no core is free, the graphic process competes with the solver.
 #
 # Usage: bench/graphicProcess/run.sh [endTime, default 1.0 s] [repeats, default 3]
+#        DEM_BENCH_RANKS="1 2" (default) the rank counts to run
 # Output: a markdown table (docs/graphics.md)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
@@ -57,15 +58,11 @@ runOnce() {
         gp=$!
         sleep 3     # the graphic process has started (VTK loaded) before the solver
     fi
-    local t0 t1
-    t0=$(date +%s.%N)
-    if [ "$np" = 1 ]; then
-        ( cd "$c" && demParticleFoam > log.demParticleFoam 2>&1 ) || solverFailed "$c"
-    else
-        ( cd "$c" && mpirun -np "$np" --oversubscribe demParticleFoam -parallel \
-            > log.demParticleFoam 2>&1 ) || solverFailed "$c"
-    fi
-    t1=$(date +%s.%N)
+    # wall time, and the CPU time (user + sys) of the solver's processes
+    local cmd=(demParticleFoam)
+    [ "$np" = 1 ] || cmd=(mpirun -np "$np" --oversubscribe demParticleFoam -parallel)
+    ( cd "$c" && /usr/bin/time -o time.txt -f "%e %U %S" "${cmd[@]}" > log.demParticleFoam 2>&1 ) \
+        || solverFailed "$c"
     if [ -n "$gp" ]; then
         wait "$gp"
         grep -E "frames drawn" "$c/log.demGraphicProcess" | sed 's/^.*] //' >> "$work/gp.$np.log"
@@ -73,17 +70,19 @@ runOnce() {
     if [ "$mode" != off ]; then
         grep -E "^graphics: frame" "$c/log.demParticleFoam" | tail -1 >> "$work/spool.$mode.$np.log"
     fi
-    python3 -c "print('%.3f' % ($t1 - $t0))"
+    awk '{printf "%.3f %.3f\n", $1, $2 + $3}' "$c/time.txt"
 }
 
-declare -A best
-for np in 1 2; do
+ranks=${DEM_BENCH_RANKS:-1 2}
+declare -A best cpu
+for np in $ranks; do
     for r in $(seq "$repeats"); do
         for mode in off spool gp; do
-            t=$(runOnce "$mode" "$np")
+            read -r t u < <(runOnce "$mode" "$np")
             key=$mode.$np
             best[$key]=$(python3 -c "print(min(float('${best[$key]:-1e9}'), $t))")
-            echo "run $r: $mode on $np rank(s): $t s" >&2
+            cpu[$key]=$(python3 -c "print(min(float('${cpu[$key]:-1e9}'), $u))")
+            echo "run $r: $mode on $np rank(s): wall $t s, solver CPU $u s" >&2
         done
     done
 done
@@ -91,12 +90,13 @@ done
 nFrames=$(python3 -c "print(int(round($endTime / 1e-3)) + 1)")
 echo "H-N3A3, $endTime s simulated ($nFrames frames at 100 DEM steps), fastest of $repeats interleaved runs:"
 echo
-echo "| ranks | graphics off [s] | spool only [s] | with demGraphicProcess [s] | spool / off | with graphic process / off |"
-echo "|---|---|---|---|---|---|"
-for np in 1 2; do
+echo "| ranks | graphics off [s] | spool only [s] | with demGraphicProcess [s] | spool / off | with graphic process / off | solver CPU s: off, spool, with graphic process |"
+echo "|---|---|---|---|---|---|---|"
+for np in $ranks; do
     python3 -c "
 off, sp, gp = ${best[off.$np]}, ${best[spool.$np]}, ${best[gp.$np]}
-print('| %d | %.2f | %.2f | %.2f | %.3f | %.3f |' % ($np, off, sp, gp, sp / off, gp / off))"
+cpu = '%.2f, %.2f, %.2f' % (${cpu[off.$np]}, ${cpu[spool.$np]}, ${cpu[gp.$np]})
+print('| %d | %.2f | %.2f | %.2f | %.3f | %.3f | %s |' % ($np, off, sp, gp, sp / off, gp / off, cpu))"
 done
 echo
 echo "Solver's last graphics line (spool, gp) and the graphic process's summary per run:"

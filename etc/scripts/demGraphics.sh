@@ -23,6 +23,6 @@ waitGraphicProcess()
         echo "demGraphicProcess failed (log.demGraphicProcess)" >&2
         return 1
     fi
-    grep -E "handed over|frames drawn|movie" log.demGraphicProcess || true
+    grep -E "handed over|frames drawn|movie|ParaView state" log.demGraphicProcess || true
     DEM_GRAPHICS_PID=
 }
