@@ -125,12 +125,8 @@ class Renderer:
         self.sliceLut.SetHueRange(0.6, 0.0)
         self.sliceLut.SetSaturationRange(0.6, 0.6)
         self.sliceLut.Build()
-        # cells on both sides of the plane give twin centres once projected: merged
-        clean = vtk.vtkCleanPolyData()
-        clean.SetInputData(self.slice)
-        clean.SetTolerance(1e-4)
         tri = vtk.vtkDelaunay2D()
-        tri.SetInputConnection(clean.GetOutputPort())
+        tri.SetInputData(self.slice)
         tri.SetProjectionPlaneMode(2)       # best-fitting plane
         self.sliceMapper = vtk.vtkPolyDataMapper()
         self.sliceMapper.SetInputConnection(tri.GetOutputPort())
@@ -246,13 +242,17 @@ class Renderer:
 
         if len(frame.sliceAlpha):
             sp = vtk.vtkPoints()
-            # onto the plane (the cells' centres lie on both sides of it)
+            # onto the plane (the cells' centres lie on both sides of it); cells on both
+            # sides give twin centres there: one point each, their mean speed
             c = np.array(frame.sliceCentre)
             n = np.array(self.d.get("sliceNormal", [1.0, 0.0, 0.0]))
             c -= np.outer((c - c.mean(axis=0)) @ n, n)
+            c, twin = np.unique(np.round(c, 7), axis=0, return_inverse=True)
+            twin = twin.ravel()
+            speed = np.bincount(twin, np.linalg.norm(frame.sliceU, axis=1)) / np.bincount(twin)
             sp.SetData(numpy_support.numpy_to_vtk(c, deep=1))
             self.slice.SetPoints(sp)
-            mag = numpy_support.numpy_to_vtk(np.linalg.norm(frame.sliceU, axis=1), deep=1)
+            mag = numpy_support.numpy_to_vtk(speed, deep=1)
             mag.SetName("magU")
             self.slice.GetPointData().AddArray(mag)
             self.slice.Modified()

@@ -343,10 +343,12 @@ void Foam::demCloud::writeFrames(bool start)
     {
         return;
     }
+    const scalar t0 = clock_.elapsedTime();
     const demParticleColumns c(columns(false));
     if (frame)
     {
         graphics_->post(c, nParticlesGlobal(), t);
+        graphics_->addHandOverTime(clock_.elapsedTime() - t0);
     }
     if (snapshot)
     {

@@ -8,6 +8,7 @@
 #include "OSspecific.H"
 #include "Time.H"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -99,6 +100,7 @@ Foam::demGraphicsFeed::demGraphicsFeed
     lastTime_(-GREAT),
     sliceCells_(),
     warnedShortInterval_(false),
+    handOverTime_(0),
     spool_()
 {
     const scalar t = mesh_.time().value();
@@ -313,8 +315,10 @@ void Foam::demGraphicsFeed::report() const
     reduce(written, sumOp<label>());
     reduce(coalesced, sumOp<label>());
     reduce(failed, sumOp<label>());
+    const scalar handOver = returnReduce(handOverTime_, maxOp<scalar>());
     Info<< "graphics: frame " << lastIndex_ << " at t = " << lastTime_
         << "; pieces handed over " << submitted << ", written " << written
         << ", coalesced (writer busy) " << coalesced << ", failed " << failed
-        << endl;
+        << "; solver time handing over " << handOver << " s ("
+        << 1e6*handOver/std::max(c.submitted, 1L) << " us per frame)" << endl;
 }

@@ -11,7 +11,7 @@ Description
     its particles (and, in coupled runs, a slice of the liquid) into a frame
     piece and hands it to a background writer thread (demGraphicsSpool); the
     piece goes to the spool folder as a compact binary file. The separate
-    program demGraphicPprocess watches that folder, draws the frames and
+    program demGraphicProcess watches that folder, draws the frames and
     makes the VTK series and the movie. No processor ever waits for it.
 
     Spool folder <case>/postProcessing/demGraphics/frames (global path):
@@ -72,6 +72,9 @@ class demGraphicsFeed
         //- Said once that the interval is shorter than the case step
         bool warnedShortInterval_;
 
+        //- Wall time the solver's thread spent handing frames over [s]
+        scalar handOverTime_;
+
         std::unique_ptr<demGraphicsSpool> spool_;
 
 
@@ -118,7 +121,12 @@ public:
         //  the count on all processors (collective only through it)
         void post(const demParticleColumns& particles, label nGlobal, scalar t);
 
-        //- One log line with the counts over all processors (collective)
+        //- Add the solver thread's wall time of one hand-over (the copy
+        //  into the frame included), for the report
+        void addHandOverTime(scalar seconds) { handOverTime_ += seconds; }
+
+        //- One log line with the counts over all processors and the
+        //  largest hand-over time of a processor (collective)
         void report() const;
 
         const fileName& dir() const { return dir_; }
