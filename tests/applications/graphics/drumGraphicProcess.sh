@@ -10,7 +10,8 @@
 #   - movie.mp4 has 11 frames;
 #   - serial only: a restart to 0.15 s continues the numbering (frames 0..15, times k 0.01 s);
 #     a graphic process started after a further run with --max-backlog 2 drops the oldest
-#     waiting frames and says so.
+#     waiting frames and says so; the tutorials' demPathlinesDict gives pathline PNGs
+#     (demPathlines, demGraphicProcess pathlines) with both species' colours.
 #   drumGraphicProcess.sh [nProcs]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -124,6 +125,8 @@ grep -q "coalesced 0 (its writer was busy), failed 0" "$log" || fail "the solver
 grep -q "frames drawn 11, dropped: behind 0, incomplete 0, count mismatch 0" "$log" \
     || fail "graphic process summary: $(grep 'frames drawn' "$log")"
 grep "handed over\|frames drawn" "$log"
+grep -q "ParaView state: paraview --state=" "$log" && [ -s "$c/postProcessing/demGraphics/demCloud.pvsm" ] \
+    || fail "no ParaView state written"
 
 if [ "$np" = 1 ]; then
     # a restart continues the series: frame 10 again (the same state), then 11..15
@@ -141,5 +144,31 @@ if [ "$np" = 1 ]; then
         || { tail "$c/log.demGraphicProcess.3"; fail "dropped frames not logged"; }
     grep -q "frames drawn 2, dropped: behind 4" "$c/log.demGraphicProcess.3" || fail "drop count"
     grep "dropped" "$c/log.demGraphicProcess.3"
+    # the tutorials' pathlines: the shipped dictionary, demPathlines over the written times,
+    # and their PNGs drawn (real pictures: the two species' line colours on them)
+    cp "$DEM_PROJECT_DIR/tutorials/rotatingCylinder/common/demPathlinesDict" "$c/system/"
+    run demPathlines -time 0.05:
+    ( cd "$c" && demGraphicProcess pathlines --title H-N3A3 > log.demPathlinesPlot 2>&1 ) \
+        || { tail "$c/log.demPathlinesPlot"; fail "demGraphicProcess pathlines"; }
+    grep "lines;" "$c/log.demPathlinesPlot"
+    "$DEM_PYTHON" - "$c/postProcessing/demPathlines" <<'PY' || fail "pathline PNGs"
+import os, sys
+import numpy as np
+import vtk
+from vtk.util import numpy_support
+ok = True
+for name in ("pathlines", "pathlines_N3", "pathlines_A3"):
+    r = vtk.vtkPNGReader()
+    r.SetFileName(os.path.join(sys.argv[1], name + ".png"))
+    r.Update()
+    px = numpy_support.vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
+    orange = int(((px[:, 0] > 180) & (px[:, 1] > 80) & (px[:, 1] < 170) & (px[:, 2] < 60)).sum())
+    violet = int(((px[:, 0] > 90) & (px[:, 2] > 150) & (px[:, 1] < 90)).sum())
+    want = {"pathlines": orange > 20 and violet > 20, "pathlines_N3": orange > 20 and violet == 0,
+            "pathlines_A3": violet > 20 and orange == 0}[name]
+    print("%s.png: %d orange (N3) and %d violet (A3) pixels" % (name, orange, violet))
+    ok = ok and want
+sys.exit(0 if ok else 1)
+PY
 fi
 echo PASS
