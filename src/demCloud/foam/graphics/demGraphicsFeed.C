@@ -316,9 +316,12 @@ void Foam::demGraphicsFeed::report() const
     reduce(coalesced, sumOp<label>());
     reduce(failed, sumOp<label>());
     const scalar handOver = returnReduce(handOverTime_, maxOp<scalar>());
-    Info<< "graphics: frame " << lastIndex_ << " at t = " << lastTime_
-        << "; pieces handed over " << submitted << ", written " << written
-        << ", coalesced (writer busy) " << coalesced << ", failed " << failed
-        << "; solver time handing over " << handOver << " s ("
-        << 1e6*handOver/std::max(c.submitted, 1L) << " us per frame)" << endl;
+    // a log line, not data: 6 digits whatever writePrecision the case sets
+    std::ostringstream os;
+    os  << std::setprecision(6) << "graphics: frame " << lastIndex_
+        << " at t = " << lastTime_ << "; pieces handed over " << submitted
+        << ", written " << written << ", coalesced (writer busy) " << coalesced
+        << ", failed " << failed << "; solver time handing over " << handOver
+        << " s (" << 1e6*handOver/std::max(c.submitted, 1L) << " us per frame)";
+    Info<< os.str().c_str() << endl;
 }
