@@ -22,9 +22,13 @@ trap '[ -n "${DEM_KEEP_TEST_CASES:-}" ] || rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 run() { ( cd "$c" && "$@" > "log.$1" 2>&1 ) || { echo "FAIL: $*"; tail -20 "$c/log.$1"; exit 1; }; }
 
-cp -r "$DEM_PROJECT_DIR/tutorials/rotatingCylinder" "$work/"
+# the tutorial's own inputs only (not what a run of it left there)
 c="$work/rotatingCylinder/H-N3A3"
-rm -rf "$c"/[0-9]* "$c/processor"* "$c/postProcessing" "$c/constant/polyMesh"
+mkdir -p "$c"
+cp -r "$DEM_PROJECT_DIR/tutorials/rotatingCylinder/common" "$work/rotatingCylinder/"
+cp -r "$DEM_PROJECT_DIR/tutorials/rotatingCylinder/H-N3A3/"{constant,system} "$c/"
+rm -rf "$c/constant/polyMesh" "$c/constant/cellDecomposition" "$c/system/decomposeParDict" \
+    "$c/system/demMixingAnalysisDict" "$c/system/demPathlinesDict"
 cp "$DEM_PROJECT_DIR/tutorials/meshes/drumOGrid/system/bfcMeshDict" "$c/system/"
 cat >> "$c/system/controlDict" <<'DICT'
 endTime         0.1;
