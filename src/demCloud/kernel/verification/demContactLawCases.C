@@ -21,6 +21,49 @@ const double g0 = 9.81;
 
 double mass(double d = d0) { return rho0*pi*d*d*d/6; }
 
+result named(const char* name, double measured, double analytic, double error)
+{
+    result r;
+    r.name = name;
+    r.measured = measured;
+    r.analytic = analytic;
+    r.error = error;
+    return r;
+}
+
+// Friction of a sliding contact over its steps: impulses, and the sign of F_t
+// against the slip of the contact points
+struct frictionTally
+{
+    double JnPos = 0, Jt = 0, worst = -1;
+    long wrong = 0;
+
+    void add(const contactRecord& c, const vec3& slip, double dt)
+    {
+        JnPos += std::max(c.Fn, 0.0)*dt;
+        Jt += c.Ft.norm()*dt;
+        const vec3 vs = slip - slip.dot(c.normal)*c.normal;
+        if (vs.norm() > 1e-9 && c.Ft.norm() > 0)
+        {
+            const double cosA = c.Ft.dot(vs)/(c.Ft.norm()*vs.norm());
+            worst = std::max(worst, cosA);
+            if (cosA > 1e-12) ++wrong;
+        }
+    }
+    result overRepulsive(double mu) const
+    {
+        return named("frictionOverRepulsiveImpulse", Jt/JnPos, mu, rel(Jt/JnPos, mu));
+    }
+    result worstCos() const
+    {
+        return named("worstCosFrictionSlip", worst, -1, std::abs(worst + 1));
+    }
+    result wrongSteps() const
+    {
+        return named("wrongSignSteps", double(wrong), 0, double(wrong));
+    }
+};
+
 // One species and a rigid wall of the same e, mu, muR
 demSpeciesTable sceneTable
 (
@@ -107,8 +150,8 @@ std::vector<result> Foam::dem::verification::slidingImpact
     const auto& P = sys.particles();
     const double m0 = mass();
     const vec3 v0 = P.v[0];
-    double JnPos = 0, worst = -1, Jt = 0;
-    long wrong = 0, steps = 0;
+    frictionTally f;
+    long steps = 0;
     bool touched = false;
     while (steps < 10000000)
     {
@@ -117,40 +160,21 @@ std::vector<result> Foam::dem::verification::slidingImpact
         for (const contactRecord& c : sys.contactRecords())
         {
             touched = true;
-            JnPos += std::max(c.Fn, 0.0)*dt;
-            Jt += c.Ft.norm()*dt;
             // slip of the contact point at the end of the step
-            const vec3 vc = P.v[0] - r*P.omega[0].cross(c.normal);
-            const vec3 vs = vc - vc.dot(c.normal)*c.normal;
-            if (vs.norm() > 1e-9 && c.Ft.norm() > 0)
-            {
-                const double cosA = c.Ft.dot(vs)/(c.Ft.norm()*vs.norm());
-                worst = std::max(worst, cosA);
-                if (cosA > 1e-12) ++wrong;
-            }
+            f.add(c, P.v[0] - r*P.omega[0].cross(c.normal), dt);
         }
         if (touched && sys.contactRecords().empty() && P.v[0][2] > 0) break;
     }
     const double secs = seconds(t0);
     const double JnNet = m0*(P.v[0][2] - v0[2]);
     const double JtNet = m0*(v0[0] - P.v[0][0]);
-    std::vector<result> out(4);
-    out[0].name = "frictionOverRepulsiveImpulse";
-    out[0].measured = Jt/JnPos;
-    out[0].analytic = mu;
-    out[0].error = rel(out[0].measured, mu);
-    out[1].name = "frictionOverNetImpulse";
-    out[1].measured = JtNet/JnNet;
-    out[1].analytic = mu;
-    out[1].error = rel(out[1].measured, mu);
-    out[2].name = "worstCosFrictionSlip";
-    out[2].measured = worst;
-    out[2].analytic = -1;
-    out[2].error = std::abs(worst + 1);
-    out[3].name = "wrongSignSteps";
-    out[3].measured = double(wrong);
-    out[3].analytic = 0;
-    out[3].error = double(wrong);
+    const std::vector<result> out
+    {
+        f.overRepulsive(mu),
+        named("frictionOverNetImpulse", JtNet/JnNet, mu, rel(JtNet/JnNet, mu)),
+        f.worstCos(),
+        f.wrongSteps()
+    };
     return stamped(out, secs, steps, dt);
 }
 
@@ -190,8 +214,8 @@ std::vector<result> Foam::dem::verification::unequalSpheresImpact
         return std::make_pair(p0, L);
     };
     const auto before = momentum();
-    double JnPos = 0, Jt = 0, worst = -1;
-    long wrong = 0, steps = 0;
+    frictionTally f;
+    long steps = 0;
     bool touched = false;
     while (steps < 10000000)
     {
@@ -200,44 +224,23 @@ std::vector<result> Foam::dem::verification::unequalSpheresImpact
         for (const contactRecord& c : sys.contactRecords())
         {
             touched = true;
-            JnPos += std::max(c.Fn, 0.0)*dt;
-            Jt += c.Ft.norm()*dt;
             // slip of a's contact point relative to b's (a: the lower id, sphere 1)
             const std::size_t a = P.id[0] == c.a ? 0 : 1, b = 1 - a;
-            const vec3 vr = P.v[a] - P.v[b] - (P.radius[a]*P.omega[a] + P.radius[b]*P.omega[b]).cross(c.normal);
-            const vec3 vs = vr - vr.dot(c.normal)*c.normal;
-            if (vs.norm() > 1e-9 && c.Ft.norm() > 0)
-            {
-                const double cosA = c.Ft.dot(vs)/(c.Ft.norm()*vs.norm());
-                worst = std::max(worst, cosA);
-                if (cosA > 1e-12) ++wrong;
-            }
+            f.add(c, P.v[a] - P.v[b] - (P.radius[a]*P.omega[a] + P.radius[b]*P.omega[b]).cross(c.normal), dt);
         }
         if (touched && sys.contactRecords().empty()) break;
     }
     const double secs = seconds(t0);
     const auto after = momentum();
-    std::vector<result> out(5);
-    out[0].name = "frictionOverRepulsiveImpulse";
-    out[0].measured = Jt/JnPos;
-    out[0].analytic = mu;
-    out[0].error = rel(out[0].measured, mu);
-    out[1].name = "worstCosFrictionSlip";
-    out[1].measured = worst;
-    out[1].analytic = -1;
-    out[1].error = std::abs(worst + 1);
-    out[2].name = "wrongSignSteps";
-    out[2].measured = double(wrong);
-    out[2].analytic = 0;
-    out[2].error = double(wrong);
-    out[3].name = "linearMomentumError";
-    out[3].measured = (after.first - before.first).norm()/(m2*std::hypot(vn, vt));
-    out[3].analytic = 0;
-    out[3].error = out[3].measured;
-    out[4].name = "angularMomentumError";
-    out[4].measured = (after.second - before.second).norm()/(m2*std::hypot(vn, vt)*(r1 + r2));
-    out[4].analytic = 0;
-    out[4].error = out[4].measured;
+    const double pScale = m2*std::hypot(vn, vt);
+    const double dp = (after.first - before.first).norm()/pScale;
+    const double dL = (after.second - before.second).norm()/(pScale*(r1 + r2));
+    const std::vector<result> out
+    {
+        f.overRepulsive(mu), f.worstCos(), f.wrongSteps(),
+        named("linearMomentumError", dp, 0, dp),
+        named("angularMomentumError", dL, 0, dL)
+    };
     return stamped(out, secs, steps, dt);
 }
 
