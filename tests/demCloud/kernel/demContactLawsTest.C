@@ -13,6 +13,7 @@ Description
 
 #include <gtest/gtest.h>
 #include <cmath>
+#include <cstdio>
 
 using namespace demTest;
 using namespace Foam::dem::verification;
@@ -222,6 +223,9 @@ TEST(DemContactLaws, PackedBedWithLowRestitutionComesToRestAtTheAllowedStep)
     const long n = long(1.0/dt);
     for (long k = 0; k < n; ++k) sys.step();
     const double mgd = 2500*pi*8e-9/6*9.81*2e-3;
+    // the figure of docs/verification/contactLaws.md
+    std::printf("packed bed after 1 s at dt = %.4g s: kinetic energy %.3e J (%.2e m g d per sphere)\n",
+        dt, sys.kineticEnergy(), sys.kineticEnergy()/(double(id)*mgd));
     EXPECT_LT(sys.kineticEnergy()/(double(id)*mgd), 1e-5);
 }
 

@@ -59,3 +59,9 @@ double Foam::dem::hertzContactDuration(double Estar, double rEff, double mEff, d
 {
     return 2.8682656993*std::pow(mEff*mEff/(rEff*Estar*Estar*v), 0.2);
 }
+
+double Foam::dem::hertzMaxOverlap(double Estar, double rEff, double mEff, double v)
+{
+    const double v2 = v*v;
+    return std::pow(15*mEff*v2/(16*Estar*std::sqrt(rEff)), 0.4);
+}

@@ -190,6 +190,10 @@ inline void dispatchContactModel(contactModelType t, F&& f)
 //- Analytic linear spring-dashpot contact duration and restitution
 double linearContactDuration(double kn, double etaN, double mEff);
 
+//- Hertz maximum overlap at impact speed v (Johnson 1985, 11.4):
+//  delta_max = (15 m* v^2/(16 E* sqrt(R*)))^(2/5)
+double hertzMaxOverlap(double Estar, double rEff, double mEff, double v);
+
 //- Hertz elastic contact duration at impact speed v (Johnson 1985):
 //  t_c = 2.94328 delta_max/v = 2.86827 (m*^2/(R* E*^2 v))^(1/5)
 double hertzContactDuration(double Estar, double rEff, double mEff, double v);

@@ -3,6 +3,7 @@
     License: GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 #include "demSpecies.H"
+#include "demContactModels.H"
 #include "demErrors.H"
 #include "demTypes.H"
 
@@ -259,9 +260,8 @@ void Foam::dem::demSpeciesTable::derive
     }
     else
     {
-        const double v2 = vChar_*vChar_;
-        const double dmax = std::pow(15*mNom*v2/(16*p.Estar*std::sqrt(rNom)), 0.4);
-        p.kn = mNom*v2/(dmax*dmax);
+        const double dmax = hertzMaxOverlap(p.Estar, rNom, mNom, vChar_);
+        p.kn = mNom*(vChar_*vChar_)/(dmax*dmax);
     }
     p.ktOverKn = 4*p.Gstar/p.Estar;   // = 2(1-nu)/(2-nu) for like materials
 

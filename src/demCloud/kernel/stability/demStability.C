@@ -45,7 +45,7 @@ std::pair<double, const char*> modeLimit
     {
         // tangent stiffnesses at the maximum overlap of the characteristic impact
         const double R = p.rRefMin;
-        const double dmax = std::pow(15*m*vChar*vChar/(16*p.Estar*std::sqrt(R)), 0.4);
+        const double dmax = hertzMaxOverlap(p.Estar, R, m, vChar);
         const double a = std::sqrt(R*dmax);
         kn = 2*p.Estar*a;
         kt = 8*p.Gstar*a;
