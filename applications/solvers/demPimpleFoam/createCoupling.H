@@ -3,6 +3,8 @@
 autoPtr<demFluidCoupling> coupling;
 if (cloudPtr.valid())
 {
+    // the exchange reads every particle in a cell of its own processor
+    cloudPtr->redistributeEveryStep(true);
     coupling.reset(new demFluidCoupling(mesh, cloudPtr()));
     coupling->initialise(U, p, laminarTransport.nu()(), alphac);
     if (coupling->twoWay())

@@ -145,7 +145,7 @@ Foam::demFluidCoupling::demFluidCoupling(const fvMesh& mesh, demCloud& cloud)
 void Foam::demFluidCoupling::locate(volScalarField& alphac)
 {
     dem::demParticles& P = cloud_.system().particles();
-    voidFraction_.update(P, cloud_.system().settings().periodic);
+    voidFraction_.update(P, cloud_.system().settings().periodic, cloud_.exchange());
     const scalarField& V = mesh_.V();
     const scalar pi = constant::mathematical::pi;
 
@@ -328,7 +328,7 @@ void Foam::demFluidCoupling::setParticleForces
         }
         publish[i] = P.ghost[i] && voidFraction_.end(i) > voidFraction_.begin(i);
     }
-    demVoidFraction::sumOverProcessors(P, publish, nc, seen);
+    demVoidFraction::sumOverProcessors(cloud_.exchange(), P, publish, nc, seen);
 
     for (std::size_t i = 0; i < N; ++i)
     {

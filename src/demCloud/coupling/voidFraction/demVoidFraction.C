@@ -93,6 +93,7 @@ bool Foam::demVoidFraction::addGaussian(const point& x, const label c0)
 
 void Foam::demVoidFraction::sumOverProcessors
 (
+    const demProcessorExchange* exchange,
     const dem::demParticles& P,
     const std::vector<bool>& publish,
     const label nComp,
@@ -100,49 +101,21 @@ void Foam::demVoidFraction::sumOverProcessors
 )
 {
     if (!Pstream::parRun()) return;
-    // every processor publishes (origProc, origId, values) of the particles
-    // marked; each adds what the others published for the same particle
-    List<scalarList> all(Pstream::nProcs());
-    DynamicList<scalar> mine;
-    for (std::size_t i = 0; i < P.size(); ++i)
+    if (!exchange)
     {
-        if (!publish[i]) continue;
-        mine.append(scalar(dem::origProcOf(P.id[i])));
-        mine.append(scalar(dem::origIdOf(P.id[i])));
-        for (label k = 0; k < nComp; ++k) mine.append(values[nComp*i + k]);
+        FatalErrorInFunction
+            << "A parallel run without the DEM processor exchange"
+            << exit(FatalError);
     }
-    all[Pstream::myProcNo()].transfer(mine);
-    Pstream::gatherList(all);
-    Pstream::scatterList(all);
-
-    std::unordered_map<dem::particleId, std::size_t> index;
-    for (std::size_t i = 0; i < P.size(); ++i) index.emplace(P.id[i], i);
-    const std::vector<scalar> own(values);
-    forAll(all, proc)
-    {
-        if (proc == Pstream::myProcNo()) continue;
-        const scalarList& d = all[proc];
-        for (label k = 0; k + 2 + nComp <= d.size(); k += 2 + nComp)
-        {
-            const dem::particleId id = dem::makeParticleId
-            (
-                std::uint32_t(d[k]), std::uint64_t(d[k + 1])
-            );
-            const auto it = index.find(id);
-            if (it == index.end()) continue;
-            for (label c = 0; c < nComp; ++c)
-            {
-                values[nComp*it->second + c] += d[k + 2 + c];
-            }
-        }
-    }
+    exchange->sumOverHolders(P, publish, nComp, values);
 }
 
 
 void Foam::demVoidFraction::update
 (
     const dem::demParticles& P,
-    const dem::demPeriodicBox& periodic
+    const dem::demPeriodicBox& periodic,
+    const demProcessorExchange* exchange
 )
 {
     // positions wrapped into the periodic box: the kernel wraps only at its
@@ -259,7 +232,7 @@ void Foam::demVoidFraction::update
     // totals over all processors, then normalised weights
     if (model_ != model::centre)
     {
-        sumOverProcessors(P, publish, 1, sum);
+        sumOverProcessors(exchange, P, publish, 1, sum);
     }
     for (std::size_t i = 0; i < N; ++i)
     {

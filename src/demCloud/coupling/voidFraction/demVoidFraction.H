@@ -44,6 +44,7 @@ SourceFiles
 #include <unordered_map>
 #include "demParticles.H"
 #include "demNeighbourSearch.H"
+#include "demProcessorExchange.H"
 
 namespace Foam
 {
@@ -92,15 +93,24 @@ public:
     //  centre), with weights normalised over all processors, so that the
     //  decomposed fields equal the serial ones. FatalError for an own
     //  particle whose centre is outside this processor's cells
-    void update(const dem::demParticles& P, const dem::demPeriodicBox& periodic);
+    //  (exchange: the cloud's, nullptr in serial)
+    void update
+    (
+        const dem::demParticles& P,
+        const dem::demPeriodicBox& periodic,
+        const demProcessorExchange* exchange
+    );
 
     model kernel() const { return model_; }
 
     //- In parallel: add to values[nComp*i + k] of every particle i (own or
     //  ghost) what the other processors published for the same particle;
-    //  each processor publishes the particles marked in 'publish'
+    //  each processor publishes the particles marked in 'publish'. Only the
+    //  processors holding the particle talk, through the exchange's ghost
+    //  routes (demProcessorExchange::sumOverHolders); nothing in serial
     static void sumOverProcessors
     (
+        const demProcessorExchange* exchange,
         const dem::demParticles& P,
         const std::vector<bool>& publish,
         label nComp,

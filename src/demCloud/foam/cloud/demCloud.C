@@ -508,10 +508,26 @@ void Foam::demCloud::evolve()
             writeContacts();
             system_->setContactRecording(false);
         }
-        // at the end of each fluid step every particle on the processor of
-        // its cell, periodic positions wrapped (the same in serial and in
-        // parallel, and the state a restart reads back)
-        system_->redistribute();
+        // every particle on the processor of its cell, periodic positions
+        // wrapped: the state a write and a restart read back, and what the
+        // fluid coupling needs after each of its steps. A DEM-only run
+        // skips it in between (a rebuild changes no force: contacts are
+        // found within the skin and summed in partner-id order), which
+        // saves a migration and a list build per case time step.
+        if
+        (
+            redistributeEveryStep_
+         || system_->settings().periodic.any()
+         || mesh_.time().writeTime()
+        )
+        {
+            system_->redistribute();
+            placed_ = true;
+        }
+        else
+        {
+            placed_ = false;
+        }
     }
     catch (const dem::numericalError& err)
     {
@@ -608,8 +624,12 @@ Foam::demParticleColumns Foam::demCloud::columns(bool withState) const
 
 void Foam::demCloud::write()
 {
-    // evolve() ends with redistribute(): every processor holds the
-    // particles of its own cells
+    // every processor writes the particles of its own cells
+    if (!placed_)
+    {
+        system_->redistribute();
+        placed_ = true;
+    }
     writeDemCloud(mesh_, cloudName_, columns());
 
     const Time& time = mesh_.time();
@@ -639,6 +659,16 @@ void Foam::demCloud::write()
             << " % of the DEM time (over processors), "
             << exchange_->nMigrated() << " migrations, "
             << exchange_->nRebuilds() << " rebuilds";
+        // load balance: own particles and ghosts per processor
+        const label nOwn = exchange_->nOwned();
+        const label nGhost = exchange_->nGhosts();
+        const scalar mean = scalar(returnReduce(nOwn, sumOp<label>()))/Pstream::nProcs();
+        const label maxOwn = returnReduce(nOwn, maxOp<label>());
+        Info<< nl << "demCloud " << cloudName_ << ": particles per processor "
+            << returnReduce(nOwn, minOp<label>()) << " .. " << maxOwn
+            << " (imbalance max/mean " << (mean > 0 ? maxOwn/mean : 1)
+            << "), ghosts per processor " << returnReduce(nGhost, minOp<label>())
+            << " .. " << returnReduce(nGhost, maxOp<label>());
     }
     Info<< endl;
     if (graphics_)

@@ -118,6 +118,16 @@ class demCloud
         bool contactOutput_ = false;
         std::vector<dem::particleId> contactOutputIds_;
 
+        //- Redistribute after every case time step (the fluid coupling needs
+        //  every particle on the processor of its cell); else only before
+        //  a write, and in periodic boxes (where wrapping must not depend
+        //  on the rebuild times)
+        bool redistributeEveryStep_ = false;
+
+        //- Every particle is on the processor of its cell, periodic
+        //  positions wrapped (true after a redistribution)
+        bool placed_ = true;
+
         //- Wall-clock accounting for the progress report
         clockTime clock_;
         scalar wallTime_;
@@ -164,6 +174,10 @@ public:
 
         //- Advance the particles over the current time step of the case
         void evolve();
+
+        //- Place every particle on the processor of its cell after every
+        //  evolve() (for the fluid coupling), not only before writes
+        void redistributeEveryStep(bool on) { redistributeEveryStep_ = on; }
 
         //- This processor's particles as columns (ghosts excluded), with
         //  their forces and contact histories unless withState is false

@@ -5,7 +5,6 @@
 
 #include "demProcessorExchange.H"
 #include "processorPolyPatch.H"
-#include "PstreamBuffers.H"
 #include "treeBoundBox.H"
 #include "Random.H"
 
@@ -43,23 +42,24 @@ public:
 
     bool done() const { return pos_ >= bytes_.size(); }
 
-    void send(PstreamBuffers& pBufs, label proc) const
-    {
-        UOPstream os(proc, pBufs);
-        os << label(bytes_.size());
-        if (!bytes_.empty()) os.write(bytes_.data(), bytes_.size());
-    }
-
-    void receive(PstreamBuffers& pBufs, label proc)
-    {
-        UIPstream is(proc, pBufs);
-        label n = 0;
-        is >> n;
-        bytes_.resize(n);
-        pos_ = 0;
-        if (n > 0) is.read(bytes_.data(), n);
-    }
+    std::vector<char>& bytes() { return bytes_; }
 };
+
+//- Send every neighbour its buffer, receive theirs (sizes first)
+std::vector<byteBuffer> exchangeBuffers
+(
+    demNeighbourComms& comms,
+    std::vector<byteBuffer>& out,
+    int tag
+)
+{
+    std::vector<std::vector<char>> o(out.size()), in;
+    for (std::size_t n = 0; n < out.size(); ++n) o[n].swap(out[n].bytes());
+    comms.exchange(o, in, tag);
+    std::vector<byteBuffer> result(in.size());
+    for (std::size_t n = 0; n < in.size(); ++n) result[n].bytes().swap(in[n]);
+    return result;
+}
 
 
 //- The full state of a particle that crosses a processor boundary,
@@ -138,23 +138,20 @@ struct particleState
 //  storage indices, -1 for a particle this processor has already)
 void exchangeGhosts
 (
-    const labelList& neighbours_,
+    demNeighbourComms& comms,
     dem::demSystem& s,
-    const std::vector<byteBuffer>& out,
+    std::vector<byteBuffer>& out,
     std::unordered_set<dem::particleId>& present,
-    List<DynamicList<label>>& recv
+    List<DynamicList<label>>& recv,
+    int tag
 )
 {
-    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
-    forAll(neighbours_, n) out[n].send(pBufs, neighbours_[n]);
-    pBufs.finishedSends();
-    forAll(neighbours_, n)
+    std::vector<byteBuffer> in = exchangeBuffers(comms, out, tag);
+    for (std::size_t n = 0; n < in.size(); ++n)
     {
-        byteBuffer in;
-        in.receive(pBufs, neighbours_[n]);
-        while (!in.done())
+        while (!in[n].done())
         {
-            const particleState st = particleState::get(in);
+            const particleState st = particleState::get(in[n]);
             // a particle this processor has already (own or ghost) is dropped
             recv[n].append
             (
@@ -164,66 +161,71 @@ void exchangeGhosts
     }
 }
 
+//- Message tags of the exchange (OpenFOAM's own messages use small tags)
+constexpr int tagMigrate = 31400;
+constexpr int tagGhosts1 = 31410;
+constexpr int tagGhosts2 = 31420;
+constexpr int tagState1 = 31430;
+constexpr int tagState2 = 31440;
+
+//- Doubles per ghost in a state update: x, v, omega, f, torque, and the
+//  fluid's uFluid, omegaFluid, beta and beta_r that a ghost's predicted
+//  velocities need
+constexpr int stateDoubles = 23;
+
 } // End anonymous namespace
 
 
 bool Foam::demProcessorExchange::nearPatch(const point& x, label n) const
 {
     const auto& tree = trees_[n];
-    if (!tree) return false;
+    if (!tree || !boxes_[n].contains(x)) return false;
     const pointIndexHit hit = tree->findNearest(x, sqr(haloWidth_));
     return hit.hit();
 }
 
 
-void Foam::demProcessorExchange::globalInventory
+void Foam::demProcessorExchange::localInventory
 (
     const dem::demSystem& s,
-    label& n,
-    scalar& mass,
-    scalar& idSum,
-    scalar& idSqSum
-) const
+    double* v
+)
 {
     const dem::demParticles& P = s.particles();
-    n = 0;
-    mass = idSum = idSqSum = 0;
+    v[0] = v[1] = v[2] = v[3] = 0;
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         if (P.ghost[i]) continue;
-        ++n;
-        mass += P.mass[i];
+        v[0] += 1;
+        v[1] += P.mass[i];
         // exact in double up to 2^53: ids below ~1e7 for 1e8 particles
-        const scalar id = scalar(dem::origIdOf(P.id[i]))
-          + 1e9*scalar(dem::origProcOf(P.id[i]));
-        idSum += id;
-        idSqSum += id*id;
+        const double id = double(dem::origIdOf(P.id[i]))
+          + 1e9*double(dem::origProcOf(P.id[i]));
+        v[2] += id;
+        v[3] += id*id;
     }
-    reduce(n, sumOp<label>());
-    reduce(mass, sumOp<scalar>());
-    reduce(idSum, sumOp<scalar>());
-    reduce(idSqSum, sumOp<scalar>());
 }
 
 
-void Foam::demProcessorExchange::verifyInventory(const dem::demSystem& s) const
+void Foam::demProcessorExchange::verifyInventory
+(
+    const dem::demSystem& s,
+    const double* v
+) const
 {
-    label n;
-    scalar mass, idSum, idSqSum;
-    globalInventory(s, n, mass, idSum, idSqSum);
     if
     (
-        n != nGlobal0_
-     || mag(mass - mass0_) > 1e-9*mass0_
-     || idSum != idSum0_
-     || idSqSum != idSqSum0_
+        label(v[0]) != nGlobal0_
+     || mag(v[1] - mass0_) > 1e-9*mass0_
+     || v[2] != idSum0_
+     || v[3] != idSqSum0_
     )
     {
         FatalErrorInFunction
             << "DEM particles lost or duplicated at step " << s.stepIndex()
-            << ": " << n << " particles (expected " << nGlobal0_ << "), mass "
-            << mass << " (expected " << mass0_ << "), id sums " << idSum
-            << ", " << idSqSum << " (expected " << idSum0_ << ", "
+            << ": " << label(v[0]) << " particles (expected " << nGlobal0_
+            << "), mass " << v[1] << " (expected " << mass0_ << "), id sums "
+            << v[2] << ", " << v[3] << " (expected " << idSum0_ << ", "
             << idSqSum0_ << ")" << exit(FatalError);
     }
 }
@@ -238,6 +240,9 @@ Foam::demProcessorExchange::demProcessorExchange
 :
     mesh_(mesh),
     haloWidth_(haloWidth),
+    forwarding_(false),
+    routedSize_(-1),
+    stateReceived_(false),
     checkEveryStep_(checkEveryStep),
     nGlobal0_(-1),
     mass0_(0),
@@ -245,6 +250,8 @@ Foam::demProcessorExchange::demProcessorExchange
     idSqSum0_(0),
     nMigrated_(0),
     nRebuilds_(0),
+    nOwned_(0),
+    nGhosts_(0),
     clock_(),
     exchangeTime_(0)
 {
@@ -261,20 +268,30 @@ Foam::demProcessorExchange::demProcessorExchange
     }
     Foam::sort(procs);
     neighbours_.transfer(procs);
+    comms_.reset(new demNeighbourComms(neighbours_));
+    forwarding_ = returnReduce(neighbours_.size() >= 2, orOp<bool>());
 
     trees_.resize(neighbours_.size());
+    boxes_.resize(neighbours_.size());
     Random rnd(123456);
     forAll(neighbours_, n)
     {
         DynamicList<label> faces;
+        DynamicList<point> facePoints;
         for (const polyPatch& pp : patches)
         {
             const auto* ppp = isA<processorPolyPatch>(pp);
             if (ppp && ppp->neighbProcNo() == neighbours_[n])
             {
                 forAll(pp, i) faces.append(pp.start() + i);
+                facePoints.append(pp.localPoints());
             }
         }
+        treeBoundBox faceBox(facePoints);
+        faceBox.min() -= point::uniform(haloWidth_*(1 + 1e-6));
+        faceBox.max() += point::uniform(haloWidth_*(1 + 1e-6));
+        boxes_[n] = faceBox;
+
         treeBoundBox bb(mesh_.points());
         bb = bb.extend(rnd, 1e-4);
         bb.min() -= point::uniform(haloWidth_);
@@ -293,25 +310,120 @@ Foam::demProcessorExchange::demProcessorExchange
     send2_.setSize(neighbours_.size());
     recv1_.setSize(neighbours_.size());
     recv2_.setSize(neighbours_.size());
+    out1_.resize(neighbours_.size());
+    in1_.resize(neighbours_.size());
+    out2_.resize(neighbours_.size());
+    in2_.resize(neighbours_.size());
+}
+
+
+void Foam::demProcessorExchange::postState
+(
+    const dem::demSystem& s,
+    const List<DynamicList<label>>& send,
+    const List<DynamicList<label>>& recv,
+    std::vector<std::vector<double>>& out,
+    std::vector<std::vector<double>>& in,
+    int tag
+)
+{
+    // Between rebuilds the routing is fixed and both sides know the counts:
+    // direct messages, only between neighbours that have something to send
+    const dem::demParticles& P = s.particles();
+    forAll(neighbours_, n)
+    {
+        if (recv[n].empty()) continue;
+        in[n].resize(stateDoubles*recv[n].size());
+        comms_->postReceive(n, in[n].data(), in[n].size()*sizeof(double), tag);
+    }
+    forAll(neighbours_, n)
+    {
+        if (send[n].empty()) continue;
+        std::vector<double>& b = out[n];
+        b.resize(stateDoubles*send[n].size());
+        double* d = b.data();
+        for (const label i : send[n])
+        {
+            for (const dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i], &P.uFluid[i], &P.omegaFluid[i]})
+            {
+                d[0] = (*v)[0]; d[1] = (*v)[1]; d[2] = (*v)[2];
+                d += 3;
+            }
+            *d++ = P.dragCoeff[i];
+            *d++ = P.rotDragCoeff[i];
+        }
+        comms_->postSend(n, b.data(), b.size()*sizeof(double), tag);
+    }
+}
+
+
+void Foam::demProcessorExchange::unpackState
+(
+    dem::demSystem& s,
+    const List<DynamicList<label>>& recv,
+    const std::vector<std::vector<double>>& in
+) const
+{
+    dem::demParticles& P = s.particles();
+    forAll(neighbours_, n)
+    {
+        if (recv[n].empty()) continue;
+        const double* d = in[n].data();
+        for (const label i : recv[n])
+        {
+            if (i >= 0)
+            {
+                for (dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i], &P.uFluid[i], &P.omegaFluid[i]})
+                {
+                    (*v)[0] = d[0]; (*v)[1] = d[1]; (*v)[2] = d[2];
+                    d += 3;
+                }
+                P.dragCoeff[i] = *d++;
+                P.rotDragCoeff[i] = *d++;
+            }
+            else
+            {
+                d += stateDoubles;
+            }
+        }
+    }
 }
 
 
 bool Foam::demProcessorExchange::globalRebuild(bool localNeedsRebuild)
 {
+    // The decision and this step's ghost state in one round: if the answer
+    // is a rebuild, the state received is not used (rebuild sends it anew)
     const scalar t0 = clock_.elapsedTime();
-    reduce(localNeedsRebuild, orOp<bool>());
+    const dem::demSystem* s = system_;
+    if (s && routedSize_ >= 0)
+    {
+        postState(*s, send1_, recv1_, out1_, in1_, tagState1);
+    }
+    comms_->startOr(localNeedsRebuild);
+    const bool rebuild = comms_->waitAll();
+    stateReceived_ = s && routedSize_ >= 0 && !rebuild;
     exchangeTime_ += clock_.elapsedTime() - t0;
-    return localNeedsRebuild;
+    return rebuild;
 }
 
 
-void Foam::demProcessorExchange::migrate(dem::demSystem& s)
+void Foam::demProcessorExchange::migrate
+(
+    dem::demSystem& s,
+    label& nLeft,
+    label& nAdopted
+)
 {
     dem::demParticles& P = s.particles();
 
     std::vector<byteBuffer> out(neighbours_.size());
     DynamicList<label> leaving;
     const dem::demPeriodicBox& periodic = s.settings().periodic;
+    // only particles near a processor patch at the last rebuild can have
+    // crossed one since (they moved less than skin/2 < halo width); after
+    // additions or removals every particle is tested
+    const bool all = routedSize_ != label(P.size());
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         if (P.ghost[i]) continue;
@@ -319,6 +431,7 @@ void Foam::demProcessorExchange::migrate(dem::demSystem& s)
         // processor: periodic directions are not decomposed); the kernel's
         // list build that follows wraps the same way
         periodic.wrap(P.x[i]);
+        if (!all && !nearPatch_[i]) continue;
         const point x(P.x[i][0], P.x[i][1], P.x[i][2]);
         if (mesh_.findCell(x, polyMesh::CELL_TETS) < 0) leaving.append(label(i));
     }
@@ -359,57 +472,40 @@ void Foam::demProcessorExchange::migrate(dem::demSystem& s)
     std::unordered_set<dem::particleId> gone;
     for (const label i : leaving) gone.insert(P.id[i]);
     P.clearGhosts();
-    for (std::size_t k = P.size(); k-- > 0;)
+    if (!gone.empty())
     {
-        if (gone.count(P.id[k])) s.removeParticle(k);
+        for (std::size_t k = P.size(); k-- > 0;)
+        {
+            if (gone.count(P.id[k])) s.removeParticle(k);
+        }
     }
 
-    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
-    forAll(neighbours_, n) out[n].send(pBufs, neighbours_[n]);
-    pBufs.finishedSends();
+    std::vector<byteBuffer> in = exchangeBuffers(*comms_, out, tagMigrate);
 
-    label adopted = 0;
-    forAll(neighbours_, n)
+    nAdopted = 0;
+    for (byteBuffer& b : in)
     {
-        byteBuffer in;
-        in.receive(pBufs, neighbours_[n]);
-        while (!in.done())
+        while (!b.done())
         {
-            const particleState st = particleState::get(in);
-            std::vector<dem::historyRecord> hist(in.get<std::uint32_t>());
+            const particleState st = particleState::get(b);
+            std::vector<dem::historyRecord> hist(b.get<std::uint32_t>());
             for (dem::historyRecord& h : hist)
             {
-                h.kind = in.get<decltype(h.kind)>();
-                h.a = in.get<decltype(h.a)>();
-                h.b = in.get<decltype(h.b)>();
-                for (int k = 0; k < 3; ++k) h.hist[k] = in.get<double>();
+                h.kind = b.get<decltype(h.kind)>();
+                h.a = b.get<decltype(h.a)>();
+                h.b = b.get<decltype(h.b)>();
+                for (int k = 0; k < 3; ++k) h.hist[k] = b.get<double>();
             }
             const point x(st.x[0], st.x[1], st.x[2]);
             if (mesh_.findCell(x, polyMesh::CELL_TETS) >= 0)
             {
                 st.addTo(s, false);
                 s.importHistory(st.id, hist);
-                ++adopted;
+                ++nAdopted;
             }
         }
     }
-
-    // No particle lost, none adopted twice
-    label nLeft = leaving.size();
-    reduce(nLeft, sumOp<label>());
-    reduce(adopted, sumOp<label>());
-    if (nLeft != adopted)
-    {
-        FatalErrorInFunction
-            << nLeft << " DEM particles left their processors at step "
-            << s.stepIndex() << " but " << adopted << " were adopted: a "
-            << "particle moved further than the halo width " << haloWidth_
-            << " m in one rebuild interval, sits exactly on a processor face, or"
-            << " its centre left the mesh through a wall (an overlap larger than"
-            << " its radius: the stiffness is too low for the impact velocity)"
-            << exit(FatalError);
-    }
-    nMigrated_ += nLeft;
+    nLeft = leaving.size();
 }
 
 
@@ -419,6 +515,7 @@ void Foam::demProcessorExchange::buildGhosts(dem::demSystem& s)
     const label nNbr = neighbours_.size();
 
     std::unordered_set<dem::particleId> present;
+    present.reserve(2*P.size());
     for (std::size_t i = 0; i < P.size(); ++i) present.insert(P.id[i]);
 
     // Stage 1: own particles near each patch
@@ -430,6 +527,7 @@ void Foam::demProcessorExchange::buildGhosts(dem::demSystem& s)
         recv1_[n].clear();
         recv2_[n].clear();
     }
+    nearPatch_.assign(P.size(), 0);
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         const point x(P.x[i][0], P.x[i][1], P.x[i][2]);
@@ -439,126 +537,93 @@ void Foam::demProcessorExchange::buildGhosts(dem::demSystem& s)
             {
                 send1_[n].append(label(i));
                 particleState::of(P, i).put(out[n]);
+                nearPatch_[i] = 1;
             }
         }
     }
 
-    exchangeGhosts(neighbours_, s, out, present, recv1_);
+    exchangeGhosts(*comms_, s, out, present, recv1_, tagGhosts1);
 
     // Stage 2: forward the new ghosts to the other neighbours they are near
     // (processors meeting only at an edge or corner). The owner, the
     // neighbour they came from, gets none back; a receiver that has the
-    // particle already drops the copy.
-    std::vector<byteBuffer> out2(nNbr);
-    forAll(neighbours_, from)
+    // particle already drops the copy. Skipped where no processor has two
+    // neighbours (nothing can be forwarded).
+    if (forwarding_)
     {
-        for (const label i : recv1_[from])
+        std::vector<byteBuffer> out2(nNbr);
+        forAll(neighbours_, from)
         {
-            if (i < 0) continue;
-            const point x(P.x[i][0], P.x[i][1], P.x[i][2]);
-            forAll(neighbours_, n)
+            for (const label i : recv1_[from])
             {
-                if (n != from && nearPatch(x, n))
+                if (i < 0) continue;
+                const point x(P.x[i][0], P.x[i][1], P.x[i][2]);
+                forAll(neighbours_, n)
                 {
-                    send2_[n].append(i);
-                    particleState::of(P, i).put(out2[n]);
+                    if (n != from && nearPatch(x, n))
+                    {
+                        send2_[n].append(i);
+                        particleState::of(P, i).put(out2[n]);
+                    }
                 }
             }
         }
+        exchangeGhosts(*comms_, s, out2, present, recv2_, tagGhosts2);
     }
-    exchangeGhosts(neighbours_, s, out2, present, recv2_);
-}
-
-
-void Foam::demProcessorExchange::transferState
-(
-    dem::demSystem& s,
-    const List<DynamicList<label>>& send,
-    const List<DynamicList<label>>& recv
-) const
-{
-    // Between rebuilds the routing is fixed and both sides know the counts:
-    // direct non-blocking messages of 23 doubles per particle (x, v, omega,
-    // f, torque, and the fluid's uFluid, omegaFluid, beta and beta_r that a
-    // ghost's predicted velocities need), only between neighbours that have
-    // something to exchange
-    constexpr int nd = 23;
-    dem::demParticles& P = s.particles();
-    const label nNbr = neighbours_.size();
-    std::vector<std::vector<double>> out(nNbr), in(nNbr);
-    const label startRequest = UPstream::nRequests();
-    const int tag = UPstream::msgType() + 314;
-
-    for (label n = 0; n < nNbr; ++n)
+    nGhosts_ = 0;
+    forAll(neighbours_, n)
     {
-        if (recv[n].empty()) continue;
-        in[n].resize(nd*recv[n].size());
-        UIPstream::read
-        (
-            UPstream::commsTypes::nonBlocking, neighbours_[n],
-            reinterpret_cast<char*>(in[n].data()),
-            std::streamsize(in[n].size()*sizeof(double)), tag
-        );
+        for (const label i : recv1_[n]) nGhosts_ += i >= 0;
+        for (const label i : recv2_[n]) nGhosts_ += i >= 0;
     }
-    for (label n = 0; n < nNbr; ++n)
-    {
-        if (send[n].empty()) continue;
-        std::vector<double>& b = out[n];
-        b.reserve(nd*send[n].size());
-        for (const label i : send[n])
-        {
-            for (const dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i], &P.uFluid[i], &P.omegaFluid[i]})
-            {
-                b.push_back((*v)[0]); b.push_back((*v)[1]); b.push_back((*v)[2]);
-            }
-            b.push_back(P.dragCoeff[i]);
-            b.push_back(P.rotDragCoeff[i]);
-        }
-        UOPstream::write
-        (
-            UPstream::commsTypes::nonBlocking, neighbours_[n],
-            reinterpret_cast<const char*>(b.data()),
-            std::streamsize(b.size()*sizeof(double)), tag
-        );
-    }
-    UPstream::waitRequests(startRequest);
-
-    for (label n = 0; n < nNbr; ++n)
-    {
-        const double* d = in[n].data();
-        for (const label i : recv[n])
-        {
-            if (i >= 0)
-            {
-                for (dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i], &P.uFluid[i], &P.omegaFluid[i]})
-                {
-                    (*v)[0] = d[0]; (*v)[1] = d[1]; (*v)[2] = d[2];
-                    d += 3;
-                }
-                P.dragCoeff[i] = *d++;
-                P.rotDragCoeff[i] = *d++;
-            }
-            else
-            {
-                d += nd;
-            }
-        }
-    }
+    nOwned_ = label(P.size()) - nGhosts_;
+    // the ghosts' storage indices are past the own particles': flags of
+    // own particles only are kept
+    nearPatch_.resize(P.size(), 0);
 }
 
 
 void Foam::demProcessorExchange::rebuild(dem::demSystem& s)
 {
+    system_ = &s;
     if (nGlobal0_ < 0)
     {
-        globalInventory(s, nGlobal0_, mass0_, idSum0_, idSqSum0_);
+        double v[4];
+        localInventory(s, v);
+        demNeighbourComms::sumAll(v, 4);
+        nGlobal0_ = label(v[0]);
+        mass0_ = v[1];
+        idSum0_ = v[2];
+        idSqSum0_ = v[3];
     }
     const scalar t0 = clock_.elapsedTime();
-    migrate(s);     // also removes the old ghosts
+    stateReceived_ = false;
+    label nLeft = 0, nAdopted = 0;
+    migrate(s, nLeft, nAdopted);     // also removes the old ghosts
     buildGhosts(s);
+    routedSize_ = label(s.particles().size());
     s.markModified();
     ++nRebuilds_;
-    verifyInventory(s);
+
+    // one reduction: the inventory and the migration balance
+    double v[6];
+    localInventory(s, v);
+    v[4] = nLeft;
+    v[5] = nAdopted;
+    demNeighbourComms::sumAll(v, 6);
+    if (v[4] != v[5])
+    {
+        FatalErrorInFunction
+            << label(v[4]) << " DEM particles left their processors at step "
+            << s.stepIndex() << " but " << label(v[5]) << " were adopted: a "
+            << "particle moved further than the halo width " << haloWidth_
+            << " m in one rebuild interval, sits exactly on a processor face, or"
+            << " its centre left the mesh through a wall (an overlap larger than"
+            << " its radius: the stiffness is too low for the impact velocity)"
+            << exit(FatalError);
+    }
+    verifyInventory(s, v);
+    nMigrated_ += label(v[4]);
     exchangeTime_ += clock_.elapsedTime() - t0;
 }
 
@@ -566,11 +631,155 @@ void Foam::demProcessorExchange::rebuild(dem::demSystem& s)
 void Foam::demProcessorExchange::update(dem::demSystem& s)
 {
     const scalar t0 = clock_.elapsedTime();
-    transferState(s, send1_, recv1_);
-    transferState(s, send2_, recv2_);
+    if (stateReceived_)
+    {
+        unpackState(s, recv1_, in1_);
+    }
+    else
+    {
+        // not announced through globalRebuild: a round of its own
+        postState(s, send1_, recv1_, out1_, in1_, tagState1);
+        comms_->waitAll();
+        unpackState(s, recv1_, in1_);
+    }
+    stateReceived_ = false;
+    if (forwarding_)
+    {
+        // forwarded ghosts carry the state just received
+        postState(s, send2_, recv2_, out2_, in2_, tagState2);
+        comms_->waitAll();
+        unpackState(s, recv2_, in2_);
+    }
     if (checkEveryStep_)
     {
-        verifyInventory(s);
+        double v[4];
+        localInventory(s, v);
+        demNeighbourComms::sumAll(v, 4);
+        verifyInventory(s, v);
     }
     exchangeTime_ += clock_.elapsedTime() - t0;
+}
+
+
+void Foam::demProcessorExchange::sumOverHolders
+(
+    const dem::demParticles& P,
+    const std::vector<bool>& publish,
+    label nComp,
+    std::vector<scalar>& values
+) const
+{
+    const std::size_t N = P.size();
+    if (label(N) != routedSize_)
+    {
+        FatalErrorInFunction
+            << "The particle storage (" << N << ") is not the one of the last"
+            << " exchange rebuild (" << routedSize_ << "): redistribute first"
+            << exit(FatalError);
+    }
+    // the published shares: subtotals summed up the ghost routes
+    std::vector<scalar> sub(nComp*N, 0);
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        if (!publish[i]) continue;
+        for (label c = 0; c < nComp; ++c) sub[nComp*i + c] = values[nComp*i + c];
+    }
+    const label nNbr = neighbours_.size();
+    std::vector<std::vector<scalar>> out(nNbr), in(nNbr);
+
+    // towards the owner: a holder sends its subtotals of the ghosts it got
+    // from n (recv) back to n, which adds them to the copies it sent (send)
+    auto up = [&]
+    (
+        const List<DynamicList<label>>& send,
+        const List<DynamicList<label>>& recv,
+        int tag
+    )
+    {
+        forAll(neighbours_, n)
+        {
+            in[n].assign(nComp*send[n].size(), 0);
+            if (send[n].size())
+            {
+                comms_->postReceive(n, in[n].data(), in[n].size()*sizeof(scalar), tag);
+            }
+        }
+        forAll(neighbours_, n)
+        {
+            out[n].assign(nComp*recv[n].size(), 0);
+            forAll(recv[n], k)
+            {
+                const label i = recv[n][k];
+                if (i < 0) continue;
+                for (label c = 0; c < nComp; ++c) out[n][nComp*k + c] = sub[nComp*i + c];
+            }
+            if (recv[n].size())
+            {
+                comms_->postSend(n, out[n].data(), out[n].size()*sizeof(scalar), tag);
+            }
+        }
+        comms_->waitAll();
+        forAll(neighbours_, n)
+        {
+            forAll(send[n], k)
+            {
+                const label i = send[n][k];
+                for (label c = 0; c < nComp; ++c) sub[nComp*i + c] += in[n][nComp*k + c];
+            }
+        }
+    };
+    // away from the owner: the totals to the holders of the copies
+    auto down = [&]
+    (
+        const List<DynamicList<label>>& send,
+        const List<DynamicList<label>>& recv,
+        int tag
+    )
+    {
+        forAll(neighbours_, n)
+        {
+            in[n].assign(nComp*recv[n].size(), 0);
+            if (recv[n].size())
+            {
+                comms_->postReceive(n, in[n].data(), in[n].size()*sizeof(scalar), tag);
+            }
+        }
+        forAll(neighbours_, n)
+        {
+            out[n].assign(nComp*send[n].size(), 0);
+            forAll(send[n], k)
+            {
+                const label i = send[n][k];
+                for (label c = 0; c < nComp; ++c) out[n][nComp*k + c] = sub[nComp*i + c];
+            }
+            if (send[n].size())
+            {
+                comms_->postSend(n, out[n].data(), out[n].size()*sizeof(scalar), tag);
+            }
+        }
+        comms_->waitAll();
+        forAll(neighbours_, n)
+        {
+            forAll(recv[n], k)
+            {
+                const label i = recv[n][k];
+                if (i < 0) continue;
+                for (label c = 0; c < nComp; ++c) sub[nComp*i + c] = in[n][nComp*k + c];
+            }
+        }
+    };
+    constexpr int tagSum = 31450;
+    if (forwarding_) up(send2_, recv2_, tagSum);
+    up(send1_, recv1_, tagSum + 1);
+    down(send1_, recv1_, tagSum + 2);
+    if (forwarding_) down(send2_, recv2_, tagSum + 3);
+
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        for (label c = 0; c < nComp; ++c)
+        {
+            const std::size_t k = nComp*i + c;
+            values[k] = publish[i] ? sub[k] : values[k] + sub[k];
+        }
+    }
 }

@@ -30,6 +30,16 @@ Description
     both sides from bitwise-identical data, so the result does not depend on
     the decomposition (docs/parallel.md).
 
+    Cost (docs/parallel.md has the model): a step between rebuilds is one
+    non-blocking all-reduce of one int overlapped with one message per
+    neighbour (plus one per corner neighbour where ghosts are forwarded),
+    into buffers kept between steps. A rebuild tests for emigration only the
+    particles that were within the halo of a processor patch at the last
+    rebuild (the others moved less than skin/2 < halo width and cannot have
+    crossed a patch), rejects particles outside a patch's bounding box
+    before the face search, exchanges sizes with the neighbours only, and
+    checks the inventory with one all-reduce.
+
 SourceFiles
     demProcessorExchange.C
 \*---------------------------------------------------------------------------*/
@@ -41,7 +51,9 @@ SourceFiles
 #include "indexedOctree.H"
 #include "treeDataFace.H"
 #include "clockTime.H"
+#include "treeBoundBox.H"
 #include "demSystem.H"
+#include "demNeighbourComms.H"
 
 #include <memory>
 #include <vector>
@@ -66,12 +78,43 @@ class demProcessorExchange
         //- Per neighbour: octree of the processor-patch faces towards it
         std::vector<std::unique_ptr<indexedOctree<treeDataFace>>> trees_;
 
+        //- Per neighbour: bounding box of those faces grown by the halo
+        //  width (a cheap reject before the octree search)
+        std::vector<treeBoundBox> boxes_;
+
+        //- Messages with the neighbours
+        std::unique_ptr<demNeighbourComms> comms_;
+
+        //- The system served (set at the first rebuild): the ghost state
+        //  sent with the rebuild decision is read from it
+        const dem::demSystem* system_ = nullptr;
+
+        //- Whether any processor has two or more neighbours (ghosts may be
+        //  forwarded: the second ghost stage runs)
+        bool forwarding_;
+
         //- Ghost routing of the last rebuild, per neighbour (index in
         //  neighbours_): storage indices sent in stage 1 (own particles) and
         //  stage 2 (forwarded ghosts); storage indices of the ghosts received
         //  in each stage (-1: a duplicate, not stored)
         List<DynamicList<label>> send1_, send2_;
         List<DynamicList<label>> recv1_, recv2_;
+
+        //- Per storage index at the last rebuild: within the halo width of a
+        //  processor patch (the only candidates for emigration)
+        std::vector<char> nearPatch_;
+
+        //- Storage size at the end of the last rebuild (-1: none yet); a
+        //  different size (particles added or removed in between) makes the
+        //  next rebuild test every particle
+        label routedSize_;
+
+        //- Ghost state buffers of the two stages, kept between steps
+        std::vector<std::vector<double>> out1_, in1_, out2_, in2_;
+
+        //- The stage-1 ghost state of this step was received with the
+        //  rebuild decision (globalRebuild) and waits to be unpacked
+        bool stateReceived_;
 
         //- Check particle count, mass and id set at every step
         bool checkEveryStep_;
@@ -83,6 +126,7 @@ class demProcessorExchange
         //- Statistics
         label nMigrated_;
         label nRebuilds_;
+        label nOwned_, nGhosts_;     //!< on this processor, last rebuild
 
         //- Wall time spent in the exchange (incl. waiting for neighbours)
         clockTime clock_;
@@ -91,34 +135,40 @@ class demProcessorExchange
 
     // Private Member Functions
 
-        //- Global count, mass, sum and sum of squares of the ids of own particles
-        void globalInventory
-        (
-            const dem::demSystem& s,
-            label& n,
-            scalar& mass,
-            scalar& idSum,
-            scalar& idSqSum
-        ) const;
+        //- Local count, mass, sum and sum of squares of the ids of own
+        //  particles into v[0..3]
+        static void localInventory(const dem::demSystem& s, double* v);
 
-        //- FatalError if the inventory changed
-        void verifyInventory(const dem::demSystem& s) const;
+        //- FatalError if the summed inventory v[0..3] changed
+        void verifyInventory(const dem::demSystem& s, const double* v) const;
 
         //- Is x within the halo width of the patch towards neighbour n?
         bool nearPatch(const point& x, label n) const;
 
-        //- Send own emigrants to their candidate neighbours; adopt immigrants
-        void migrate(dem::demSystem& s);
+        //- Send own emigrants to their candidate neighbours; adopt
+        //  immigrants. Returns the numbers that left and were adopted here.
+        void migrate(dem::demSystem& s, label& nLeft, label& nAdopted);
 
         //- Build the ghost lists and add the ghosts
         void buildGhosts(dem::demSystem& s);
 
-        //- Send the state of the particles in 'send', write it into 'recv'
-        void transferState
+        //- Post the state messages of one stage (receives and sends)
+        void postState
+        (
+            const dem::demSystem& s,
+            const List<DynamicList<label>>& send,
+            const List<DynamicList<label>>& recv,
+            std::vector<std::vector<double>>& out,
+            std::vector<std::vector<double>>& in,
+            int tag
+        );
+
+        //- Write the received state of one stage into the ghosts
+        void unpackState
         (
             dem::demSystem& s,
-            const List<DynamicList<label>>& send,
-            const List<DynamicList<label>>& recv
+            const List<DynamicList<label>>& recv,
+            const std::vector<std::vector<double>>& in
         ) const;
 
 
@@ -144,12 +194,32 @@ public:
         label nMigrated() const { return nMigrated_; }
         label nRebuilds() const { return nRebuilds_; }
 
+        //- Own particles and ghosts on this processor at the last rebuild
+        label nOwned() const { return nOwned_; }
+        label nGhosts() const { return nGhosts_; }
+
         //- Wall time spent exchanging so far [s]
         scalar exchangeTime() const { return exchangeTime_; }
 
+        //- Sum per-particle values over the processors that hold the
+        //  particle (owner and ghosts), through the ghost routes of the last
+        //  rebuild only: each holder ends with its own values plus what the
+        //  others marked in 'publish' contributed (values: nComp per storage
+        //  index; the storage must be the one of the last rebuild). The
+        //  owner adds its ghosts' shares and sends the total back, so every
+        //  holder has the same bits.
+        void sumOverHolders
+        (
+            const dem::demParticles& P,
+            const std::vector<bool>& publish,
+            label nComp,
+            std::vector<scalar>& values
+        ) const;
+
         // dem::demExchange
 
-            //- All processors rebuild together
+            //- All processors rebuild together; the decision travels with
+            //  the ghost state of the step (used by update())
             virtual bool globalRebuild(bool localNeedsRebuild);
 
             //- Migration, then new ghosts (particle storage changes)

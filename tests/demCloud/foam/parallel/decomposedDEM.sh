@@ -37,6 +37,13 @@ runIn "$work/parallel" reconstructPar -latestTime
 migrated=$(grep -o '[0-9]* migrations' "$work/parallel/log.demParticleFoam" | tail -1 | cut -d' ' -f1)
 echo "migrations on the master processor: ${migrated:-none}"
 [ "${migrated:-0}" -ge 10 ] || { echo "FAIL: fewer than 10 migrations: the test does not test migration"; exit 1; }
+# every processor of the box meets the others: each must have received ghosts, and the
+# per-processor counts of the balance line must be there
+balance=$(grep -o 'particles per processor [0-9]* .. [0-9]* (imbalance max/mean [0-9.e+-]*), ghosts per processor [0-9]* .. [0-9]*' \
+    "$work/parallel/log.demParticleFoam" | tail -1)
+echo "balance at the last write: ${balance:-none}"
+minGhosts=$(echo "$balance" | sed -n 's/.*ghosts per processor \([0-9]*\) .. .*/\1/p')
+[ "${minGhosts:-0}" -ge 1 ] || { echo "FAIL: a processor without ghosts (or no balance line): the halo is not exercised"; exit 1; }
 
 "$DEM_PYTHON" - "$work/serial" "$work/parallel" <<'PY'
 import sys, os

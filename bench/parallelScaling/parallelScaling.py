@@ -1,0 +1,287 @@
+#!/usr/bin/env python3
+"""Parallel scaling of demFoam: serial against 2 (and 4) ranks, interleaved, on the scenes
+users run, with LIGGGHTS 3.8's own 1-against-2-rank scaling on drums of the same sizes.
+
+Scenes (each prepared once: mesh, insertion, settling serially; then every timed run starts
+from the settled state and runs the same window):
+  drum300   the reference's H-N3A3 (300 particles, tutorials/rotatingCylinder), rotating
+  drum20k   the same drum with 20,000 particles of d = 1.5 mm (N3's material), rotating
+  drum200k  200,000 particles of d = 0.7 mm (expensive: an hour of settling on 2 cores;
+            only with --scenes drum200k)
+  pipe      the oscillating pipe (1,600 particles, two-way coupled, k-epsilon,
+            tutorials/oscillatingPipe, half-resolution mesh), coupled window after settling
+Decompositions: drums in axial slabs (decomposePar simple 1 1 N: the bed lies along the
+whole axis), the pipe split by the vertical plane through its axis (simple 2 1 1; the
+periodic axis cannot be cut).
+
+The runs are interleaved (serial, 2 ranks, [4 ranks,] serial, ...) and the fastest of
+--repeat runs of each is kept, with the spread (slowest/fastest - 1), because single runs
+on a shared machine vary by 20-35 %. Printed per scene and rank count: wall seconds of the
+solver process, speed-up against serial, parallel efficiency, the exchange share of the DEM
+time (busiest .. idlest rank) and the particle imbalance (max/mean over ranks).
+
+Usage (repository root):  . etc/bashrc && python3 bench/parallelScaling/parallelScaling.py
+    [--scenes drum300 drum20k pipe] [--repeat 3] [--ranks 1 2] [--no-liggghts]
+    [--keep DIR]
+"""
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+DRUM = os.path.join(ROOT, "tutorials", "rotatingCylinder")
+
+# scene: (particle diameter override or None, count, settle end, window end, fluid step)
+SCENES = {
+    "drum300": dict(d=None, n=None, settle=0.5, end=0.8),
+    "drum20k": dict(d=1.5e-3, n=20000, settle=0.12, end=0.125, rotate=0.1),
+    "drum200k": dict(d=0.7e-3, n=200000, settle=0.1, end=0.1005, rotate=0.08),
+    "pipe": dict(settle=0.4, end=0.45),
+}
+
+
+def sh(cmd, cwd, log):
+    """Run cmd in cwd, output to log; return wall seconds. Exit on failure."""
+    t0 = time.time()
+    with open(os.path.join(cwd, log), "w") as f:
+        rc = subprocess.call(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT)
+    dt = time.time() - t0
+    if rc != 0:
+        sys.stderr.write(open(os.path.join(cwd, log)).read()[-3000:])
+        raise SystemExit("%s failed in %s (%d)" % (" ".join(cmd), cwd, rc))
+    return dt
+
+
+def set_entry(path, key, value):
+    """Replace 'key ...;' at the start of a line of an OpenFOAM dictionary."""
+    text = open(path).read()
+    new, n = re.subn(r"(?m)^(\s*%s\s+)[^;]*;" % re.escape(key), r"\g<1>%s;" % value, text)
+    if n == 0:
+        new = text + "\n%s %s;\n" % (key, value)
+    open(path, "w").write(new)
+
+
+def write_decomposition(case, n, nprocs):
+    with open(os.path.join(case, "system", "decomposeParDict"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+                "numberOfSubdomains %d;\nmethod simple;\ncoeffs { n (%s); delta 0.001; }\n"
+                % (nprocs, " ".join(str(k) for k in n)))
+
+
+def prepare_drum(work, name, spec):
+    case = os.path.join(work, name)
+    shutil.copytree(os.path.join(DRUM, "H-N3A3"), case,
+                    ignore=shutil.ignore_patterns("[0-9]*", "processor*", "log.*", "postProcessing"))
+    for sub in ("system", "constant"):
+        for fn in os.listdir(os.path.join(case, sub)):
+            p = os.path.join(case, sub, fn)
+            if os.path.isfile(p):
+                t = open(p).read().replace('#include "../../common/', '#include "%s/common/' % DRUM)
+                open(p, "w").write(t)
+    shutil.copy(os.path.join(ROOT, "tutorials", "meshes", "drumOGrid", "system", "bfcMeshDict"),
+                os.path.join(case, "system"))
+    props = os.path.join(case, "constant", "demCloudProperties")
+    text = open(props).read()
+    # no frames: the graphic process is measured in bench/graphicProcess
+    text += "\n#remove graphics\n"
+    if spec["d"]:
+        text += ("\nspecies { N3 { diameter %g; density 1140; E 5.0e4; kn 5.0e4; nu 0.46; "
+                 "e 0.77; mu 0.4; } }\n" % spec["d"])
+        text = re.sub(r"particles\s*\{[^}]*\}", "particles { N3 %d; }" % spec["n"], text)
+        # the walls start turning before the timed window (dictionaries merge)
+        text += "\nwalls { %s }\n" % " ".join("%s { startTime %g; }" % (w, spec["rotate"])
+                                               for w in ("wall", "front", "back"))
+    open(props, "w").write(text)
+    cd = os.path.join(case, "system", "controlDict")
+    set_entry(cd, "endTime", spec["settle"])
+    set_entry(cd, "writeInterval", spec["settle"])
+    sh(["bfcMesh"], case, "log.bfcMesh")
+    sh(["demInsertParticles"], case, "log.demInsertParticles")
+    cores = os.cpu_count() or 1
+    if spec["d"] and cores >= 2:
+        # the large beds settle on 2 ranks (the same bits as serially)
+        print("  %s: settling to t = %g s (2 ranks) ..." % (name, spec["settle"]), flush=True)
+        write_decomposition(case, (1, 1, 2), 2)
+        sh(["decomposePar"], case, "log.decomposePar.settle")
+        sh(["mpirun", "-np", "2", "demParticleFoam", "-parallel"], case, "log.settle")
+        sh(["reconstructPar", "-latestTime"], case, "log.reconstructPar.settle")
+        for p in os.listdir(case):
+            if p.startswith("processor"):
+                shutil.rmtree(os.path.join(case, p))
+    else:
+        print("  %s: settling to t = %g s (serial) ..." % (name, spec["settle"]), flush=True)
+        sh(["demParticleFoam"], case, "log.settle")
+    set_entry(cd, "endTime", spec["end"])
+    set_entry(cd, "writeInterval", spec["end"] - spec["settle"])
+    set_entry(cd, "startFrom", "startTime")
+    set_entry(cd, "startTime", spec["settle"])
+    return case, "demParticleFoam", (1, 1)
+
+
+def prepare_pipe(work, spec):
+    src = os.path.join(ROOT, "tutorials", "oscillatingPipe")
+    case = os.path.join(work, "pipe")
+    shutil.copytree(src, case, ignore=shutil.ignore_patterns(
+        "[1-9]*", "0.[0-9]*", "processor*", "log.*", "postProcessing"))
+    print("  pipe: mesh, insertion, settling and a first coupled step (tutorial Allrun) ...",
+          flush=True)
+    env = dict(os.environ)
+    with open(os.path.join(case, "log.Allrun"), "w") as f:
+        rc = subprocess.call(["./Allrun", str(spec["settle"] + 0.001), "1"], cwd=case,
+                             stdout=f, stderr=subprocess.STDOUT, env=env)
+    if rc != 0:
+        raise SystemExit("pipe Allrun failed: %s/log.Allrun" % case)
+    with open(os.path.join(case, "constant", "demCloudProperties"), "a") as f:
+        f.write("\n#remove graphics\n")
+    cd = os.path.join(case, "system", "controlDict")
+    with open(os.path.join(case, "system", "endTime"), "w") as f:
+        f.write("endTime %g;\n" % spec["end"])
+    set_entry(cd, "startFrom", "startTime")
+    set_entry(cd, "startTime", spec["settle"])
+    for t in os.listdir(case):
+        if re.match(r"^[0-9.e-]+$", t) and float(t) > spec["settle"] + 1e-9:
+            shutil.rmtree(os.path.join(case, t))
+    return case, "demPimpleFoam", (2, 1)
+
+
+def clean_later_times(case, start):
+    for root in [case] + [os.path.join(case, p) for p in os.listdir(case) if p.startswith("processor")]:
+        for t in os.listdir(root):
+            if re.match(r"^[0-9.e-]+$", t) and float(t) > start + 1e-9:
+                shutil.rmtree(os.path.join(root, t))
+
+
+def parse_log(path):
+    text = open(path).read()
+    line = [l for l in text.splitlines() if "wall time per simulated s" in l]
+    share = re.findall(r"parallel exchange ([0-9.e+-]+) \.\. ([0-9.e+-]+) %", text)
+    imb = re.findall(r"imbalance max/mean ([0-9.e+-]+)", text)
+    n = re.findall(r"particles (\d+),", line[-1]) if line else []
+    return dict(share=share[-1] if share else None, imbalance=imb[-1] if imb else None,
+                particles=n[0] if n else "?")
+
+
+def run_scene(case, solver, split, start, ranks, repeat):
+    cores = os.cpu_count() or 1
+    for np_ in ranks:
+        if np_ > 1:
+            d = os.path.join(case, "processor0")
+            for p in os.listdir(case):
+                if p.startswith("processor"):
+                    shutil.rmtree(os.path.join(case, p))
+            n = (split[0], split[1], np_) if split == (1, 1) else (np_, 1, 1)
+            write_decomposition(case, n, np_)
+            sh(["decomposePar", "-time", "%g" % start], case, "log.decomposePar.%d" % np_)
+            os.rename(os.path.join(case, "processor0"), os.path.join(case, "np%d.processor0" % np_))
+            for k in range(1, np_):
+                os.rename(os.path.join(case, "processor%d" % k), os.path.join(case, "np%d.processor%d" % (np_, k)))
+    times = {r: [] for r in ranks}
+    info = {}
+    for rep in range(repeat):
+        for np_ in ranks:
+            # the decomposition of this rank count in place
+            for p in os.listdir(case):
+                if p.startswith("processor"):
+                    shutil.rmtree(os.path.join(case, p))
+            if np_ > 1:
+                for k in range(np_):
+                    shutil.copytree(os.path.join(case, "np%d.processor%d" % (np_, k)),
+                                    os.path.join(case, "processor%d" % k))
+            clean_later_times(case, start)
+            cmd = [solver] if np_ == 1 else (
+                ["mpirun", "-np", str(np_)] + (["--oversubscribe"] if np_ > cores else [])
+                + [solver, "-parallel"])
+            log = "log.run.%d.%d" % (np_, rep)
+            times[np_].append(sh(cmd, case, log))
+            info[np_] = parse_log(os.path.join(case, log))
+            print("    run %d, %d rank(s): %.1f s" % (rep + 1, np_, times[np_][-1]), flush=True)
+    return times, info
+
+
+def liggghts_scaling(work, n, repeat):
+    """LIGGGHTS' own 1- and 2-rank times on the demThroughput drum of n particles."""
+    if not shutil.which("liggghts") or not shutil.which("demThroughput"):
+        return None
+    d = os.path.join(work, "liggghts%d" % n)
+    os.makedirs(d)
+    steps = 2000
+    subprocess.check_call(["demThroughput", "-n", str(n), "-steps", str(steps), "-warmup", "200",
+                           "-model", "linearSpringDashpot", "-liggghts", d],
+                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    inp = [f for f in os.listdir(d) if f.startswith("in.")][0]
+    times = {1: [], 2: []}
+    for rep in range(repeat):
+        for np_ in (1, 2):
+            cmd = ["liggghts", "-in", inp] if np_ == 1 else ["mpirun", "-np", "2", "liggghts", "-in", inp]
+            times[np_].append(sh(cmd, d, "log.%d.%d" % (np_, rep)))
+    return times
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--scenes", nargs="+", default=["drum300", "drum20k", "pipe"], choices=list(SCENES))
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--ranks", type=int, nargs="+", default=None)
+    ap.add_argument("--no-liggghts", action="store_true")
+    ap.add_argument("--keep", default=None, help="work folder to keep (default: a temporary one)")
+    a = ap.parse_args()
+    cores = os.cpu_count() or 1
+    ranks = a.ranks or ([1, 2, 4] if cores >= 4 else [1, 2])
+    work = a.keep or tempfile.mkdtemp(prefix="demBench-scaling-")
+    os.makedirs(work, exist_ok=True)
+    rows = []
+    for name in a.scenes:
+        spec = SCENES[name]
+        print("%s: preparing in %s" % (name, work), flush=True)
+        if name == "pipe":
+            case, solver, split = prepare_pipe(work, spec)
+        else:
+            case, solver, split = prepare_drum(work, name, spec)
+        times, info = run_scene(case, solver, split, spec["settle"], ranks, a.repeat)
+        base = min(times[1])
+        for np_ in ranks:
+            best = min(times[np_])
+            spread = max(times[np_])/best - 1
+            i = info[np_]
+            rows.append((name, i["particles"], np_, best, spread, base/best, base/best/np_,
+                         "%s .. %s %%" % (round(float(i["share"][0])), round(float(i["share"][1])))
+                         if i["share"] else "-", i["imbalance"] or "-"))
+        if name in ("drum20k", "drum200k") and not a.no_liggghts:
+            lt = liggghts_scaling(work, SCENES[name]["n"], a.repeat)
+            if lt:
+                b = min(lt[1])
+                for np_ in (1, 2):
+                    best = min(lt[np_])
+                    rows.append(("LIGGGHTS drum %d" % SCENES[name]["n"], SCENES[name]["n"], np_, best,
+                                 max(lt[np_])/best - 1, b/best, b/best/np_, "-", "-"))
+    print()
+    print("| scene | particles | ranks | wall s (fastest of %d) | spread | speed-up | efficiency "
+          "| exchange share of DEM time (busiest .. idlest) | imbalance max/mean |" % a.repeat)
+    print("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print("| %s | %s | %d | %.1f | %.0f %% | %.2f | %.2f | %s | %s |"
+              % (r[0], r[1], r[2], r[3], 100*r[4], r[5], r[6], r[7], r[8]))
+    print()
+    print("Machine: %d cores (%s); windows: %s" % (cores, cpu_name(), ", ".join(
+        "%s %g..%g s" % (s, SCENES[s]["settle"], SCENES[s]["end"]) for s in a.scenes)))
+    if not a.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def cpu_name():
+    try:
+        for l in open("/proc/cpuinfo"):
+            if l.startswith("model name"):
+                return l.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return "?"
+
+
+if __name__ == "__main__":
+    main()
