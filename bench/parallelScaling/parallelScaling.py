@@ -20,9 +20,15 @@ on a shared machine vary by 20-35 %. Printed per scene and rank count: wall seco
 solver process, speed-up against serial, parallel efficiency, the exchange share of the DEM
 time (busiest .. idlest rank) and the particle imbalance (max/mean over ranks).
 
+--realtime (root only) runs every timed process under SCHED_FIFO (chrt -f 50), so that other
+work on a shared machine cannot take its cores (the kernel's RT throttling still leaves it 5 %
+of the CPU); during a serial run a lower-priority spinner holds the other core, so that the
+serial and the parallel runs see the same quiet machine. Without it, a busy machine makes
+every parallel run wait for descheduled ranks at each DEM step and the figures mean nothing.
+
 Usage (repository root):  . etc/bashrc && python3 bench/parallelScaling/parallelScaling.py
     [--scenes drum300 drum20k pipe] [--repeat 3] [--ranks 1 2] [--no-liggghts]
-    [--keep DIR]
+    [--realtime] [--keep DIR]
 """
 import argparse
 import os
@@ -45,12 +51,27 @@ SCENES = {
 }
 
 
-def sh(cmd, cwd, log):
-    """Run cmd in cwd, output to log; return wall seconds. Exit on failure."""
+REALTIME = False
+
+
+def sh(cmd, cwd, log, timed=False):
+    """Run cmd in cwd, output to log; return wall seconds. Exit on failure. A timed run
+    under --realtime: SCHED_FIFO, with a spinner on the other cores for fewer ranks."""
+    spinners = []
+    if REALTIME and not timed and cmd[0] in ("demParticleFoam", "mpirun"):
+        cmd = ["chrt", "-f", "50"] + cmd      # the settling runs, untimed
+    if timed and REALTIME:
+        ranks = int(cmd[cmd.index("-np") + 1]) if "-np" in cmd else 1
+        for _ in range(max(0, (os.cpu_count() or 1) - ranks)):
+            spinners.append(subprocess.Popen(["chrt", "-f", "40", "sh", "-c", "while :; do :; done"]))
+        cmd = ["chrt", "-f", "50"] + cmd
     t0 = time.time()
     with open(os.path.join(cwd, log), "w") as f:
         rc = subprocess.call(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT)
     dt = time.time() - t0
+    for p in spinners:
+        p.kill()
+        p.wait()
     if rc != 0:
         sys.stderr.write(open(os.path.join(cwd, log)).read()[-3000:])
         raise SystemExit("%s failed in %s (%d)" % (" ".join(cmd), cwd, rc))
@@ -197,7 +218,7 @@ def run_scene(case, solver, split, start, ranks, repeat):
                 ["mpirun", "-np", str(np_)] + (["--oversubscribe"] if np_ > cores else [])
                 + [solver, "-parallel"])
             log = "log.run.%d.%d" % (np_, rep)
-            times[np_].append(sh(cmd, case, log))
+            times[np_].append(sh(cmd, case, log, timed=True))
             info[np_] = parse_log(os.path.join(case, log))
             print("    run %d, %d rank(s): %.1f s" % (rep + 1, np_, times[np_][-1]), flush=True)
     return times, info
@@ -218,7 +239,7 @@ def liggghts_scaling(work, n, repeat):
     for rep in range(repeat):
         for np_ in (1, 2):
             cmd = ["liggghts", "-in", inp] if np_ == 1 else ["mpirun", "-np", "2", "liggghts", "-in", inp]
-            times[np_].append(sh(cmd, d, "log.%d.%d" % (np_, rep)))
+            times[np_].append(sh(cmd, d, "log.%d.%d" % (np_, rep), timed=True))
     return times
 
 
@@ -229,7 +250,14 @@ def main():
     ap.add_argument("--ranks", type=int, nargs="+", default=None)
     ap.add_argument("--no-liggghts", action="store_true")
     ap.add_argument("--keep", default=None, help="work folder to keep (default: a temporary one)")
+    ap.add_argument("--realtime", action="store_true", help="SCHED_FIFO timed runs (root)")
     a = ap.parse_args()
+    global REALTIME
+    REALTIME = a.realtime
+    if os.geteuid() == 0:
+        # Open MPI refuses root without these
+        os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
     cores = os.cpu_count() or 1
     ranks = a.ranks or ([1, 2, 4] if cores >= 4 else [1, 2])
     work = a.keep or tempfile.mkdtemp(prefix="demBench-scaling-")
@@ -267,7 +295,8 @@ def main():
         print("| %s | %s | %d | %.1f | %.0f %% | %.2f | %.2f | %s | %s |"
               % (r[0], r[1], r[2], r[3], 100*r[4], r[5], r[6], r[7], r[8]))
     print()
-    print("Machine: %d cores (%s); windows: %s" % (cores, cpu_name(), ", ".join(
+    print("Machine: %d cores (%s)%s; windows: %s" % (cores, cpu_name(),
+          ", timed runs SCHED_FIFO (--realtime)" if REALTIME else "", ", ".join(
         "%s %g..%g s" % (s, SCENES[s]["settle"], SCENES[s]["end"]) for s in a.scenes)))
     if not a.keep:
         shutil.rmtree(work, ignore_errors=True)

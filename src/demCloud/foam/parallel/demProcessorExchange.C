@@ -240,6 +240,7 @@ Foam::demProcessorExchange::demProcessorExchange
 :
     mesh_(mesh),
     haloWidth_(haloWidth),
+    flagInState_(false),
     forwarding_(false),
     routedSize_(-1),
     stateReceived_(false),
@@ -270,6 +271,10 @@ Foam::demProcessorExchange::demProcessorExchange
     neighbours_.transfer(procs);
     comms_.reset(new demNeighbourComms(neighbours_));
     forwarding_ = returnReduce(neighbours_.size() >= 2, orOp<bool>());
+    flagInState_ = returnReduce
+    (
+        neighbours_.size() == Pstream::nProcs() - 1, andOp<bool>()
+    );
 
     trees_.resize(neighbours_.size());
     boxes_.resize(neighbours_.size());
@@ -324,24 +329,28 @@ void Foam::demProcessorExchange::postState
     const List<DynamicList<label>>& recv,
     std::vector<std::vector<double>>& out,
     std::vector<std::vector<double>>& in,
-    int tag
+    int tag,
+    const double* flag
 )
 {
     // Between rebuilds the routing is fixed and both sides know the counts:
     // direct messages, only between neighbours that have something to send
+    // (with a flag: to every neighbour, the flag first)
     const dem::demParticles& P = s.particles();
+    const label head = flag ? 1 : 0;
     forAll(neighbours_, n)
     {
-        if (recv[n].empty()) continue;
-        in[n].resize(stateDoubles*recv[n].size());
+        if (recv[n].empty() && !flag) continue;
+        in[n].resize(head + stateDoubles*recv[n].size());
         comms_->postReceive(n, in[n].data(), in[n].size()*sizeof(double), tag);
     }
     forAll(neighbours_, n)
     {
-        if (send[n].empty()) continue;
+        if (send[n].empty() && !flag) continue;
         std::vector<double>& b = out[n];
-        b.resize(stateDoubles*send[n].size());
+        b.resize(head + stateDoubles*send[n].size());
         double* d = b.data();
+        if (flag) *d++ = *flag;
         for (const label i : send[n])
         {
             for (const dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i], &P.uFluid[i], &P.omegaFluid[i]})
@@ -361,14 +370,15 @@ void Foam::demProcessorExchange::unpackState
 (
     dem::demSystem& s,
     const List<DynamicList<label>>& recv,
-    const std::vector<std::vector<double>>& in
+    const std::vector<std::vector<double>>& in,
+    label offset
 ) const
 {
     dem::demParticles& P = s.particles();
     forAll(neighbours_, n)
     {
         if (recv[n].empty()) continue;
-        const double* d = in[n].data();
+        const double* d = in[n].data() + offset;
         for (const label i : recv[n])
         {
             if (i >= 0)
@@ -396,13 +406,26 @@ bool Foam::demProcessorExchange::globalRebuild(bool localNeedsRebuild)
     // is a rebuild, the state received is not used (rebuild sends it anew)
     const scalar t0 = clock_.elapsedTime();
     const dem::demSystem* s = system_;
-    if (s && routedSize_ >= 0)
+    const bool routed = s && routedSize_ >= 0;
+    bool rebuild = localNeedsRebuild;
+    if (routed && flagInState_)
     {
-        postState(*s, send1_, recv1_, out1_, in1_, tagState1);
+        // the neighbours are all the processors: their flags are the or
+        const double flag = localNeedsRebuild ? 1 : 0;
+        postState(*s, send1_, recv1_, out1_, in1_, tagState1, &flag);
+        comms_->waitAll();
+        forAll(neighbours_, n) rebuild = rebuild || in1_[n][0] != 0;
     }
-    comms_->startOr(localNeedsRebuild);
-    const bool rebuild = comms_->waitAll();
-    stateReceived_ = s && routedSize_ >= 0 && !rebuild;
+    else
+    {
+        if (routed)
+        {
+            postState(*s, send1_, recv1_, out1_, in1_, tagState1);
+        }
+        comms_->startOr(localNeedsRebuild);
+        rebuild = comms_->waitAll();
+    }
+    stateReceived_ = routed && !rebuild;
     exchangeTime_ += clock_.elapsedTime() - t0;
     return rebuild;
 }
@@ -633,7 +656,7 @@ void Foam::demProcessorExchange::update(dem::demSystem& s)
     const scalar t0 = clock_.elapsedTime();
     if (stateReceived_)
     {
-        unpackState(s, recv1_, in1_);
+        unpackState(s, recv1_, in1_, flagInState_ ? 1 : 0);
     }
     else
     {

@@ -89,6 +89,12 @@ class demProcessorExchange
         //  sent with the rebuild decision is read from it
         const dem::demSystem* system_ = nullptr;
 
+        //- Every processor neighbours all others (2 processors, or a
+        //  decomposition whose sub-domains all touch): the rebuild decision
+        //  then travels as one flag in each step's ghost message, with no
+        //  all-reduce
+        bool flagInState_;
+
         //- Whether any processor has two or more neighbours (ghosts may be
         //  forwarded: the second ghost stage runs)
         bool forwarding_;
@@ -160,7 +166,8 @@ class demProcessorExchange
             const List<DynamicList<label>>& recv,
             std::vector<std::vector<double>>& out,
             std::vector<std::vector<double>>& in,
-            int tag
+            int tag,
+            const double* flag = nullptr
         );
 
         //- Write the received state of one stage into the ghosts
@@ -168,7 +175,8 @@ class demProcessorExchange
         (
             dem::demSystem& s,
             const List<DynamicList<label>>& recv,
-            const std::vector<std::vector<double>>& in
+            const std::vector<std::vector<double>>& in,
+            label offset = 0
         ) const;
 
 
