@@ -44,7 +44,7 @@ DRUM = os.path.join(ROOT, "tutorials", "rotatingCylinder")
 
 # scene: (particle diameter override or None, count, settle end, window end, fluid step)
 SCENES = {
-    "drum300": dict(d=None, n=None, settle=0.5, end=0.8),
+    "drum300": dict(d=None, n=None, settle=0.5, end=1.3),
     "drum20k": dict(d=1.5e-3, n=20000, settle=0.12, end=0.125, rotate=0.1),
     "drum200k": dict(d=0.7e-3, n=200000, settle=0.1, end=0.1005, rotate=0.08),
     "pipe": dict(settle=0.4, end=0.45),
@@ -149,6 +149,11 @@ def prepare_pipe(work, spec):
     case = os.path.join(work, "pipe")
     shutil.copytree(src, case, ignore=shutil.ignore_patterns(
         "[1-9]*", "0.[0-9]*", "processor*", "log.*", "postProcessing"))
+    allrun = os.path.join(case, "Allrun")
+    t = open(allrun).read()
+    t = t.replace("../../etc/bashrc", os.path.join(ROOT, "etc", "bashrc"))
+    t = t.replace("../meshes/", os.path.join(ROOT, "tutorials", "meshes") + "/")
+    open(allrun, "w").write(t)
     print("  pipe: mesh, insertion, settling and a first coupled step (tutorial Allrun) ...",
           flush=True)
     env = dict(os.environ)
@@ -180,11 +185,12 @@ def clean_later_times(case, start):
 def parse_log(path):
     text = open(path).read()
     line = [l for l in text.splitlines() if "wall time per simulated s" in l]
+    dem = re.findall(r"wall time per simulated s ([0-9.e+-]+)", line[-1]) if line else []
     share = re.findall(r"parallel exchange ([0-9.e+-]+) \.\. ([0-9.e+-]+) %", text)
     imb = re.findall(r"imbalance max/mean ([0-9.e+-]+)", text)
     n = re.findall(r"particles (\d+),", line[-1]) if line else []
     return dict(share=share[-1] if share else None, imbalance=imb[-1] if imb else None,
-                particles=n[0] if n else "?")
+                particles=n[0] if n else "?", dem=float(dem[0]) if dem else None)
 
 
 def run_scene(case, solver, split, start, ranks, repeat):
@@ -202,6 +208,7 @@ def run_scene(case, solver, split, start, ranks, repeat):
             for k in range(1, np_):
                 os.rename(os.path.join(case, "processor%d" % k), os.path.join(case, "np%d.processor%d" % (np_, k)))
     times = {r: [] for r in ranks}
+    dem = {r: [] for r in ranks}
     info = {}
     for rep in range(repeat):
         for np_ in ranks:
@@ -220,8 +227,10 @@ def run_scene(case, solver, split, start, ranks, repeat):
             log = "log.run.%d.%d" % (np_, rep)
             times[np_].append(sh(cmd, case, log, timed=True))
             info[np_] = parse_log(os.path.join(case, log))
+            if info[np_]["dem"]:
+                dem[np_].append(info[np_]["dem"])
             print("    run %d, %d rank(s): %.1f s" % (rep + 1, np_, times[np_][-1]), flush=True)
-    return times, info
+    return times, dem, info
 
 
 def liggghts_scaling(work, n, repeat):
@@ -270,13 +279,16 @@ def main():
             case, solver, split = prepare_pipe(work, spec)
         else:
             case, solver, split = prepare_drum(work, name, spec)
-        times, info = run_scene(case, solver, split, spec["settle"], ranks, a.repeat)
+        times, dem, info = run_scene(case, solver, split, spec["settle"], ranks, a.repeat)
         base = min(times[1])
+        dbase = min(dem[1]) if dem[1] else None
         for np_ in ranks:
             best = min(times[np_])
             spread = max(times[np_])/best - 1
             i = info[np_]
+            dbest = min(dem[np_]) if dem[np_] else None
             rows.append((name, i["particles"], np_, best, spread, base/best, base/best/np_,
+                         "%.2f (%.2f)" % (dbest, dbase/dbest) if dbest and dbase else "-",
                          "%s .. %s %%" % (round(float(i["share"][0])), round(float(i["share"][1])))
                          if i["share"] else "-", i["imbalance"] or "-"))
         if name in ("drum20k", "drum200k") and not a.no_liggghts:
@@ -286,14 +298,15 @@ def main():
                 for np_ in (1, 2):
                     best = min(lt[np_])
                     rows.append(("LIGGGHTS drum %d" % SCENES[name]["n"], SCENES[name]["n"], np_, best,
-                                 max(lt[np_])/best - 1, b/best, b/best/np_, "-", "-"))
+                                 max(lt[np_])/best - 1, b/best, b/best/np_, "-", "-", "-"))
     print()
-    print("| scene | particles | ranks | wall s (fastest of %d) | spread | speed-up | efficiency "
+    print("| scene | particles | ranks | wall s of the solver (fastest of %d) | spread | speed-up "
+          "| efficiency | DEM wall s per simulated s (speed-up) "
           "| exchange share of DEM time (busiest .. idlest) | imbalance max/mean |" % a.repeat)
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print("| %s | %s | %d | %.1f | %.0f %% | %.2f | %.2f | %s | %s |"
-              % (r[0], r[1], r[2], r[3], 100*r[4], r[5], r[6], r[7], r[8]))
+        print("| %s | %s | %d | %.1f | %.0f %% | %.2f | %.2f | %s | %s | %s |"
+              % (r[0], r[1], r[2], r[3], 100*r[4], r[5], r[6], r[7], r[8], r[9]))
     print()
     print("Machine: %d cores (%s)%s; windows: %s" % (cores, cpu_name(),
           ", timed runs SCHED_FIFO (--realtime)" if REALTIME else "", ", ".join(

@@ -5,6 +5,9 @@
 #                           this machine has (nproc), at most MAX; 1 on a 1-core machine.
 #                           Never more ranks than cores by default: a rank that waits for
 #                           a core stalls every neighbour at each DEM step.
+#   demDefaultProcsBeside MAX
+#                           the same with one core left to a process that runs beside the
+#                           solver (the graphic process): cores - 1, at least 1, at most MAX
 #   demMpirunFlags NP       "--oversubscribe" when NP exceeds the cores (an explicit
 #                           request, e.g. the 4 sub-blocks on 2 cores), else nothing
 #   demWriteSimpleDecomposition NX NY NZ
@@ -19,6 +22,14 @@ demDefaultProcs()
 {
     local max=$1 cores
     cores=$(demCores)
+    [ "$cores" -lt "$max" ] && echo "$cores" || echo "$max"
+}
+
+demDefaultProcsBeside()
+{
+    local max=$1 cores
+    cores=$(( $(demCores) - 1 ))
+    [ "$cores" -ge 1 ] || cores=1
     [ "$cores" -lt "$max" ] && echo "$cores" || echo "$max"
 }
 

@@ -10,7 +10,9 @@ startGraphicProcess()
     rm -f postProcessing/demGraphics/frames/end.p*
     echo "Running demGraphicProcess in the background (log.demGraphicProcess)"
     # --parent: it finishes early if this script stops (a failed solver writes no end markers)
-    demGraphicProcess --parent $$ "$@" > log.demGraphicProcess 2>&1 &
+    # niced: where the solver's ranks take every core, the drawing waits for idle time
+    # (and catches up at the end) instead of stalling the ranks at each DEM step
+    nice -n "${DEM_GRAPHICS_NICE:-19}" demGraphicProcess --parent $$ "$@" > log.demGraphicProcess 2>&1 &
     DEM_GRAPHICS_PID=$!
 }
 
