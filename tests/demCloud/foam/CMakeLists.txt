@@ -23,6 +23,11 @@ add_test(NAME demParticleFoam.periodicRestartContinues COMMAND bash "${dir}/clou
 set_tests_properties(demParticleFoam.periodicRestartContinues PROPERTIES LABELS case TIMEOUT 600)
 add_test(NAME demParticleFoam.periodicRestartContinues.np4 COMMAND bash "${dir}/cloud/periodicRestart.sh" 4)
 set_tests_properties(demParticleFoam.periodicRestartContinues.np4 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
+# Every detector of the processor exchange fires on its injected fault
+add_test(NAME demProcessorExchange.faultsAreDetected.np2
+    COMMAND bash "${dir}/parallel/faultInjection.sh")
+set_tests_properties(demProcessorExchange.faultsAreDetected.np2
+    PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
 # Rolling resistance (EPSD springs migrate with their particles) and the per-contact output
 add_test(NAME demParticleFoam.rollingDecomposedEqualsSerial.np4
     COMMAND bash "${dir}/parallel/decomposedDEM.sh" 4)

@@ -8,6 +8,7 @@
 #include "treeBoundBox.H"
 #include "Random.H"
 
+#include <cstdlib>
 #include <cstring>
 #include <unordered_set>
 
@@ -269,6 +270,17 @@ Foam::demProcessorExchange::demProcessorExchange
     }
     Foam::sort(procs);
     neighbours_.transfer(procs);
+    if (const char* f = std::getenv("DEM_TEST_FAULT"))
+    {
+        fault_ = f;
+        if (fault_ != "dropEmigrant" && fault_ != "duplicateImmigrant" && fault_ != "leaveMesh")
+        {
+            FatalErrorInFunction
+                << "DEM_TEST_FAULT = " << fault_ << " (a test-only switch): allowed "
+                << "dropEmigrant, duplicateImmigrant, leaveMesh" << exit(FatalError);
+        }
+        Info<< "demProcessorExchange: test fault injection " << fault_ << endl;
+    }
     comms_.reset(new demNeighbourComms(neighbours_));
     forwarding_ = returnReduce(neighbours_.size() >= 2, orOp<bool>());
     flagInState_ = returnReduce
@@ -447,6 +459,18 @@ void Foam::demProcessorExchange::migrate
     // crossed one since (they moved less than skin/2 < halo width); after
     // additions or removals every particle is tested
     const bool all = routedSize_ != label(P.size());
+    if (fault_ == "leaveMesh" && !faultDone_ && !all && s.stepIndex() > 0)
+    {
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            if (!P.ghost[i] && nearPatch_[i])
+            {
+                P.x[i][1] += 1.0;
+                faultDone_ = true;
+                break;
+            }
+        }
+    }
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         if (P.ghost[i]) continue;
@@ -468,9 +492,17 @@ void Foam::demProcessorExchange::migrate
         const particleState st = particleState::of(P, i);
         const std::vector<dem::historyRecord>& hist = histories[i];
         label nCandidates = 0;
+        const bool drop = fault_ == "dropEmigrant" && !faultDone_;
         forAll(neighbours_, n)
         {
             if (!nearPatch(x, n)) continue;
+            if (drop)
+            {
+                // test fault: removed below, sent nowhere
+                faultDone_ = true;
+                ++nCandidates;
+                continue;
+            }
             ++nCandidates;
             st.put(out[n]);
             out[n].put(std::uint32_t(hist.size()));
@@ -525,6 +557,11 @@ void Foam::demProcessorExchange::migrate
                 st.addTo(s, false);
                 s.importHistory(st.id, hist);
                 ++nAdopted;
+                if (fault_ == "duplicateImmigrant" && !faultDone_)
+                {
+                    st.addTo(s, false);     // test fault: a second copy
+                    faultDone_ = true;
+                }
             }
         }
     }

@@ -129,6 +129,17 @@ class demProcessorExchange
         label nGlobal0_;
         scalar mass0_, idSum0_, idSqSum0_;
 
+        //- Test-only fault injection (environment DEM_TEST_FAULT, read at
+        //  construction; tests/demCloud/foam/parallel/faultInjection.sh):
+        //  dropEmigrant        the first emigrant is removed but never sent
+        //  duplicateImmigrant  the first adopted particle is adopted twice
+        //  leaveMesh           the first particle near a processor patch is
+        //                      moved 1 m off, out of every processor's cells
+        //  Each fires once, on the lowest processor where it can, so that the
+        //  detectors are proven to stop the run with their message.
+        word fault_;
+        bool faultDone_ = false;
+
         //- Statistics
         label nMigrated_;
         label nRebuilds_;
