@@ -23,6 +23,11 @@ add_test(NAME demParticleFoam.periodicRestartContinues COMMAND bash "${dir}/clou
 set_tests_properties(demParticleFoam.periodicRestartContinues PROPERTIES LABELS case TIMEOUT 600)
 add_test(NAME demParticleFoam.periodicRestartContinues.np4 COMMAND bash "${dir}/cloud/periodicRestart.sh" 4)
 set_tests_properties(demParticleFoam.periodicRestartContinues.np4 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
+# Restart after reconstruction (serial) and after re-decomposition (2 -> 4 ranks)
+add_test(NAME demParticleFoam.redecomposedRestartContinues.np4
+    COMMAND bash "${dir}/cloud/redecomposedRestart.sh")
+set_tests_properties(demParticleFoam.redecomposedRestartContinues.np4
+    PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
 # Every detector of the processor exchange fires on its injected fault
 add_test(NAME demProcessorExchange.faultsAreDetected.np2
     COMMAND bash "${dir}/parallel/faultInjection.sh")
