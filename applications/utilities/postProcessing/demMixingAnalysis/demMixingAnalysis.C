@@ -38,8 +38,11 @@ Description
         bed/topLayerPercentile | top layer: above the height below which X % lie | no | 80
         bed/surface      | max or percentile (per axial bin)  | no  | max
         bed/surfacePercentile | percentile for surface percentile | no | 95
-        bed/largeSpecies | species whose top-layer share is reported | no | largest diameter
+        bed/largeSpecies | species whose top-layer share is reported | no | largest diameter present
     \endtable
+
+    Only the species with particles at one of the selected times get
+    columns (a case may define species it does not insert).
 
     Output, in postProcessing/demMixingAnalysis/ (one row per time, or per
     time and bin): mixing.dat, centreOfMass.dat, axialDistribution.dat,
@@ -287,7 +290,8 @@ settings readSettings
             {
                 FatalIOErrorInFunction(bd)
                     << "'largeSpecies' " << name << " is not a species of "
-                    << "constant/demCloudProperties; species: " << speciesNames
+                    << "constant/demCloudProperties present in the cloud; "
+                    << "species present: " << speciesNames
                     << exit(FatalIOError);
             }
         }
@@ -325,6 +329,37 @@ string perSpecies(const word& prefix, const wordList& names)
     return s;
 }
 
+//- Per species of constant/demCloudProperties: its column in the tables
+//  (species numbered in order among those with particles at one of the
+//  times), or -1 where no time has one of its particles
+labelList presentSpeciesColumns
+(
+    Time& runTime,
+    const instantList& timeDirs,
+    const fvMesh& mesh,
+    const word& cloudName,
+    const label nSpecies
+)
+{
+    labelList count(nSpecies, 0);
+    forAll(timeDirs, timei)
+    {
+        runTime.setTime(timeDirs[timei], timei);
+        for (const label k : readDemCloud(mesh, cloudName).speciesId)
+        {
+            if (k >= 0 && k < nSpecies) ++count[k];
+        }
+    }
+    reduce(count, sumOp<labelList>());
+    labelList column(nSpecies, -1);
+    label n = 0;
+    forAll(count, k)
+    {
+        if (count[k] > 0) column[k] = n++;
+    }
+    return column;
+}
+
 } // End anonymous namespace
 
 
@@ -360,14 +395,28 @@ int main(int argc, char *argv[])
         )
     );
 
+    // Columns only for the species present in the cloud at one of the
+    // selected times (a case may define species it does not use):
+    // column[speciesId] is the species' column, -1 for an absent species
     const auto speciesParams = readDemSpeciesList(cloudDict);
-    const label nSp = label(speciesParams.size());
+    const labelList column = presentSpeciesColumns
+    (
+        runTime, timeDirs, mesh,
+        dict.getOrDefault<word>
+        (
+            "cloudName", cloudDict.getOrDefault<word>("cloudName", "demCloud")
+        ),
+        label(speciesParams.size())
+    );
+    label nSp = 0;
+    for (const label c : column) nSp = max(nSp, c + 1);
     wordList names(nSp);
     scalarList diam(nSp);
-    for (label k = 0; k < nSp; ++k)
+    forAll(column, k)
     {
-        names[k] = word(speciesParams[k].name);
-        diam[k] = speciesParams[k].diameter;
+        if (column[k] < 0) continue;
+        names[column[k]] = word(speciesParams[k].name);
+        diam[column[k]] = speciesParams[k].diameter;
     }
 
     const settings set = readSettings(dict, cloudDict, names, diam, mesh);
@@ -436,7 +485,11 @@ int main(int argc, char *argv[])
     forAll(timeDirs, timei)
     {
         runTime.setTime(timeDirs[timei], timei);
-        const demParticleColumns p = readDemCloud(mesh, set.cloudName);
+        demParticleColumns p = readDemCloud(mesh, set.cloudName);
+        for (label& k : p.speciesId)
+        {
+            k = (k >= 0 && k < column.size()) ? column[k] : -1;
+        }
 
         label nTotal = p.size();
         reduce(nTotal, sumOp<label>());
@@ -484,8 +537,8 @@ int main(int argc, char *argv[])
         {
             FatalErrorInFunction
                 << nBadSpecies << " particles at time " << runTime.timeName()
-                << " have a speciesId outside 0.." << nSp - 1 << " (species of "
-                << "constant/demCloudProperties: " << names << ")"
+                << " have a speciesId outside 0.." << column.size() - 1
+                << " (the species of constant/demCloudProperties)"
                 << exit(FatalError);
         }
         reduce(nOutside, sumOp<label>());

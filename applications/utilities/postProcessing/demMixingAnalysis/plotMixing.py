@@ -9,7 +9,8 @@ Usage: /usr/bin/python3 plotMixing.py [dataDir] [-o outDir] [-t time ...] [--tit
 
 Writes lacey.png (Lacey index vs time), segregation.png (axial segregation index and
 axial centre-of-mass offsets vs time), axialDistribution.png and radialDistribution.png
-(species fractions at the selected times), and with bed.dat: bedSegregation.png (mean
+(species fractions at the selected times, one panel per species present: a species
+without particles in axialDistribution.dat gets no panel or curve), and with bed.dat: bedSegregation.png (mean
 height per species, large-species share in the top layer) and bedSurface.png.
 Needs numpy and matplotlib (Debian's /usr/bin/python3 has both).
 """
@@ -40,8 +41,19 @@ def read_table(path):
     return {n: data[:, i] for i, n in enumerate(names[:data.shape[1]])}
 
 
+# The species drawn: those with particles (set by main from the histograms, so that tables
+# with columns of a species the case defines but never inserts get no panel or curve for it)
+PRESENT = None
+
+
 def species_of(table, prefix):
-    return [k[len(prefix):] for k in table if k.startswith(prefix)]
+    names = [k[len(prefix):] for k in table if k.startswith(prefix)]
+    return [s for s in names if PRESENT is None or s in PRESENT]
+
+
+def present_species(hist):
+    """Species with at least one particle in the histogram at one of its times."""
+    return [k[2:] for k in hist if k.startswith("n_") and np.nansum(hist[k]) > 0]
 
 
 def pick_times(all_times, wanted):
@@ -151,10 +163,15 @@ def main(argv):
     if not os.path.isfile(mix_path):
         raise SystemExit(f"plotMixing: no {mix_path}: run demMixingAnalysis first")
     mix = read_table(mix_path)
+    axial = read_table(os.path.join(a.dataDir, "axialDistribution.dat"))
+    global PRESENT
+    PRESENT = present_species(axial)
+    if not PRESENT:
+        raise SystemExit("plotMixing: no particles in " + a.dataDir)
+    print("plotMixing: species present:", " ".join(PRESENT))
     plot_lacey(mix, out, title)
     plot_segregation(mix, out, title)
 
-    axial = read_table(os.path.join(a.dataDir, "axialDistribution.dat"))
     times = pick_times(axial["time"], a.times)
     plot_distribution(axial, "s", out, "axialDistribution.png", times,
                       "axial position s [m]", title + "axial distribution, ")

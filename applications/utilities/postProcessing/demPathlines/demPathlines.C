@@ -40,7 +40,8 @@ Description
         stopSpeed    | stop below this fraction of the max speed | no | 1e-3
     \endtable
 
-    Output in postProcessing/demPathlines/: pathlines_<species>.vtk (legacy
+    Output in postProcessing/demPathlines/, for each species with particles
+    at one of the selected times: pathlines_<species>.vtk (legacy
     ASCII POLYDATA: lines with point data U, speed, time; cell data seed) and
     averagedVelocity_<species>.vtk (STRUCTURED_POINTS, cell data U, samples).
 
@@ -362,6 +363,7 @@ int main(int argc, char *argv[])
     // Accumulate over the selected times
     List<vectorField> sumU(nSp, vectorField(g.size(), Zero));
     List<scalarField> nU(nSp, scalarField(g.size(), 0));
+    labelList nOfSpecies(nSp, 0);
     label nTimes = 0;
     forAll(timeDirs, timei)
     {
@@ -376,6 +378,7 @@ int main(int argc, char *argv[])
         for (label i = 0; i < p.size(); ++i)
         {
             const label k = p.speciesId[i];
+            if (k >= 0 && k < nSp) ++nOfSpecies[k];
             const label c = g.cell(p.position[i]);
             if (k < 0 || k >= nSp || c < 0) continue;
             sumU[k][c] += p.U[i];
@@ -387,6 +390,7 @@ int main(int argc, char *argv[])
         reduce(sumU[k], sumOp<vectorField>());
         reduce(nU[k], sumOp<scalarField>());
     }
+    reduce(nOfSpecies, sumOp<labelList>());
     if (nTimes == 0)
     {
         FatalErrorInFunction
@@ -402,6 +406,13 @@ int main(int argc, char *argv[])
 
     for (label k = 0; k < nSp; ++k)
     {
+        // Only the species present (a case may define species it does not use)
+        if (nOfSpecies[k] == 0)
+        {
+            Info<< "Species " << names[k] << ": no particles at the selected "
+                << "times, no pathlines" << endl;
+            continue;
+        }
         vectorField U(sumU[k].size(), Zero);
         scalar uMax = 0;
         forAll(U, c)
