@@ -27,6 +27,7 @@ Writes docs/verification/ergunBed.md and .png.
 import math, os, re, shutil, sys, tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import verificationCommon as vc
+from demLogTable import read_progress  # tests/tools, on the path through verificationCommon
 import numpy as np
 
 rho, nu, d, rhoP = 1000.0, 1e-6, 2e-3, 2500.0
@@ -122,7 +123,7 @@ try:
             vc.set_entry(os.path.join(case, 'system', 'controlDict'), 'endTime', f'{tSettle + 0.2:g}')
             vc.set_entry(os.path.join(case, 'system', 'controlDict'), 'writeInterval', '0.1')
             vc.run(case, 'demPimpleFoam')
-            ke = [float(x) for x in re.findall(r'kinetic energy ([-+0-9.eE]+) J', open(os.path.join(case, 'log.demPimpleFoam')).read())]
+            ke = [float(r['kinetic [J]']) for r in read_progress(open(os.path.join(case, 'log.demPimpleFoam')).read())[0]]
             restTest.append((dtD, e, ke[0], ke[-1]))
             print(f'bed at rest? DEM step {dtD:g} s, e = {e:g}: kinetic energy after 0.1 s {ke[0]:.2e} J, after 0.2 s {ke[-1]:.2e} J', flush=True)
     for drag in drags:

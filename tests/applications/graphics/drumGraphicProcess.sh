@@ -64,7 +64,11 @@ solve() {
     wait "$pid" || { tail -20 "$c/log.demGraphicProcess.$gp"; fail "demGraphicProcess ($gp)"; }
 }
 solve 1
-grep -q "particles 300," "$c/log.demParticleFoam" || fail "the solver did not report 300 particles"
+"$DEM_PYTHON" -c "import sys; sys.path.insert(0, '$DEM_PROJECT_DIR/tests/tools')
+from demLogTable import read_progress
+rows = read_progress(open('$c/log.demParticleFoam').read())[0]
+sys.exit(0 if rows and all(r['particles'] == '300' for r in rows) else 1)" \
+    || fail "the solver did not report 300 particles"
 
 check() {
     "$DEM_PYTHON" - "$c/postProcessing/demGraphics" "$@" <<'PY'

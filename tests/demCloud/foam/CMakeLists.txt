@@ -31,3 +31,8 @@ set_tests_properties(demParticleFoam.rollingDecomposedEqualsSerial.np4
 add_test(NAME demParticleFoam.rollingRestartContinues.np2 COMMAND bash "${dir}/cloud/restart.sh" 2)
 set_tests_properties(demParticleFoam.rollingRestartContinues.np2
     PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600 ENVIRONMENT "DEM_ROLLING=epsd;END=0.3;END2=0.3")
+# The progress table of the solver log (one aligned row per write), serial and on 2 processors
+add_test(NAME demParticleFoam.progressTable COMMAND bash "${dir}/cloud/progressTable.sh")
+set_tests_properties(demParticleFoam.progressTable PROPERTIES LABELS case TIMEOUT 300)
+add_test(NAME demParticleFoam.progressTable.np2 COMMAND bash "${dir}/cloud/progressTable.sh" 2)
+set_tests_properties(demParticleFoam.progressTable.np2 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 300)

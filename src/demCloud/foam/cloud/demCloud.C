@@ -235,7 +235,9 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     restartForces_(false),
     clock_(),
     wallTime_(0),
-    simulatedSinceStart_(0)
+    simulatedSinceStart_(0),
+    runStart_(-1),
+    progress_(std::string(cloudName_) + " |")
 {
     // every keyword of the dictionary is read by the cloud, the insertion
     // (demInsertParticles), the fluid coupling or the graphics
@@ -429,6 +431,22 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
             << ": " << err.what() << exit(FatalError);
     }
 
+    // The progress table: a new column is one addColumn here and one cell
+    // in the same place in write()
+    progress_.addColumn("Time", 11);
+    progress_.addColumn("steps", 10);
+    progress_.addColumn("particles", 10);
+    progress_.addColumn("contacts", 10);
+    progress_.addColumn("kinetic [J]", 11);
+    progress_.addColumn("wall/sim [s/s]", 11);
+    progress_.addColumn("ETA", 9);
+    progress_.addColumn("exchange [%]", 9);
+    if (exchange_)
+    {
+        progress_.addColumn("migrations", 10);
+        progress_.addColumn("rebuilds", 8);
+    }
+
     writeFrames(true);
 }
 
@@ -479,6 +497,11 @@ void Foam::demCloud::evolve()
 {
     const scalar deltaT = mesh_.time().deltaTValue();
     const scalar t0 = clock_.elapsedTime();
+    if (runStart_ < 0)
+    {
+        // the wall-clock rate counts from the start of the first step
+        runStart_ = t0;
+    }
     if (fluidStepMultiple_)
     {
         const scalar ratio = deltaT/timeStep_;
@@ -617,30 +640,48 @@ void Foam::demCloud::write()
     scalar ke = system_->kineticEnergy();
     reduce(contacts, sumOp<label>());
     reduce(ke, sumOp<scalar>());
-    const scalar perSecond =
-        simulatedSinceStart_ > 0 ? wallTime_/simulatedSinceStart_ : 0;
-    const scalar left = perSecond*max(time.endTime().value() - time.value(), scalar(0));
+    // the slowest processor's rate (the processors wait for each other, so
+    // they differ little); over the whole run since its first step
+    const scalar wall = runStart_ < 0 ? 0 : clock_.elapsedTime() - runStart_;
+    const scalar perSecond = returnReduce
+    (
+        simulatedSinceStart_ > 0 ? wall/simulatedSinceStart_ : scalar(0),
+        maxOp<scalar>()
+    );
+    const scalar left =
+        perSecond*max(time.endTime().value() - time.value(), scalar(0));
 
-    Info<< "demCloud " << cloudName_ << ": time " << time.timeName()
-        << ", steps " << system_->stepIndex()
-        << ", particles " << nParticlesGlobal()
-        << ", contacts " << contacts
-        << ", kinetic energy " << ke << " J"
-        << ", wall time per simulated s " << perSecond << " s"
-        << ", estimated time left " << left << " s";
+    std::vector<std::string> cells
+    {
+        demProgressTable::sig(time.value(), 6),
+        demProgressTable::count(system_->stepIndex()),
+        demProgressTable::count(nParticlesGlobal()),
+        demProgressTable::count(contacts),
+        demProgressTable::sig(ke, 5),
+        simulatedSinceStart_ > 0 ? demProgressTable::sig(perSecond, 5) : "-",
+        simulatedSinceStart_ > 0 ? demProgressTable::hms(left) : "-"
+    };
     if (exchange_)
     {
-        // the share includes waiting for the neighbours: the busiest
-        // processor has the smallest share
+        // the largest share over the processors (the share includes waiting
+        // for the neighbours: the least loaded processor has the largest)
         const scalar share =
             wallTime_ > 0 ? exchange_->exchangeTime()/wallTime_ : 0;
-        Info<< ", parallel exchange " << 100*returnReduce(share, minOp<scalar>())
-            << " .. " << 100*returnReduce(share, maxOp<scalar>())
-            << " % of the DEM time (over processors), "
-            << exchange_->nMigrated() << " migrations, "
-            << exchange_->nRebuilds() << " rebuilds";
+        cells.push_back
+        (
+            demProgressTable::sig(100*returnReduce(share, maxOp<scalar>()), 4)
+        );
+        cells.push_back
+        (
+            demProgressTable::count(returnReduce(exchange_->nMigrated(), sumOp<label>()))
+        );
+        cells.push_back(demProgressTable::count(exchange_->nRebuilds()));
     }
-    Info<< endl;
+    else
+    {
+        cells.push_back("-");
+    }
+    progress_.print(Info, cells);
     if (graphics_)
     {
         graphics_->report();

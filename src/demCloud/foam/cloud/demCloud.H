@@ -55,9 +55,19 @@ Description
     .pvd collection, demSnapshotWriter, written synchronously) go to
     VTK/<cloudName>Snapshots while the run goes.
 
-    Log lines at every write: simulated time, DEM steps done, particles,
-    contacts, kinetic energy, wall time per simulated second and the
-    estimated wall time left.
+    The log gets one row of a progress table at every write (header every
+    20 rows; demProgressTable), all values over all processors:
+    \verbatim
+    demCloud |   Time  steps  particles  contacts  kinetic [J]  wall/sim [s/s]
+             |    ETA  exchange [%]  [migrations  rebuilds: parallel only]
+    \endverbatim
+    particles, contacts and kinetic energy summed over the processors; wall
+    time per simulated second (the whole run since its first step: fluid,
+    DEM, writing) and the estimated time left (ETA, h:mm:ss, at that rate to
+    endTime) of the slowest processor; exchange: the largest share over the
+    processors of the DEM wall time spent in the parallel exchange (it
+    includes waiting for the neighbours, so the least loaded processor has
+    the largest share); "-" in serial runs. Numbers at 5 significant digits.
 
 SourceFiles
     demCloud.C
@@ -75,6 +85,7 @@ SourceFiles
 #include "demWallPatches.H"
 #include "demSnapshotWriter.H"
 #include "demGraphicsFeed.H"
+#include "demProgressTable.H"
 
 #include <memory>
 #include <vector>
@@ -118,10 +129,15 @@ class demCloud
         bool contactOutput_ = false;
         std::vector<dem::particleId> contactOutputIds_;
 
-        //- Wall-clock accounting for the progress report
+        //- Wall-clock accounting for the progress report: the DEM part
+        //  (evolve) and the whole run from the first evolve on
         clockTime clock_;
         scalar wallTime_;
         scalar simulatedSinceStart_;
+        scalar runStart_;
+
+        //- The progress table of the log (one row per write)
+        demProgressTable progress_;
 
 
     // Private Member Functions

@@ -33,9 +33,12 @@ runIn "$work/parallel" demInsertParticles
 runIn "$work/parallel" decomposePar
 runParallel "$work/parallel" "$np" demParticleFoam
 runIn "$work/parallel" reconstructPar -latestTime
-# the particles must have crossed processor patches (the master's count at the last write)
-migrated=$(grep -o '[0-9]* migrations' "$work/parallel/log.demParticleFoam" | tail -1 | cut -d' ' -f1)
-echo "migrations on the master processor: ${migrated:-none}"
+# the particles must have crossed processor patches (all processors' count at the last
+# write, from the log's progress table)
+migrated=$("$DEM_PYTHON" -c "import sys; sys.path.insert(0, '$DEM_PROJECT_DIR/tests/tools')
+from demLogTable import read_progress
+print(read_progress(open('$work/parallel/log.demParticleFoam').read())[0][-1]['migrations'])") || migrated=
+echo "migrations (all processors): ${migrated:-none}"
 [ "${migrated:-0}" -ge 10 ] || { echo "FAIL: fewer than 10 migrations: the test does not test migration"; exit 1; }
 
 "$DEM_PYTHON" - "$work/serial" "$work/parallel" <<'PY'
