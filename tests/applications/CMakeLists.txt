@@ -12,3 +12,7 @@ set_tests_properties(demPimpleFoam.planeChannel.uniformAlphac PROPERTIES LABELS 
 dem_add_script_test(demPimpleFoam.oscillatingPipe.serial "${dir}/oscillatingPipe.sh" LABELS case TIMEOUT 300)
 add_test(NAME demPimpleFoam.oscillatingPipe.np4 COMMAND bash "${dir}/oscillatingPipe.sh" 4)
 set_tests_properties(demPimpleFoam.oscillatingPipe.np4 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 300)
+# bin/foamRun: serial, -case, mpirun -np 2 foamRun -parallel, 'solver' over 'application',
+# the plain parser, refusals
+add_test(NAME foamRun.serialAndNp2 COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/foamRun/foamRun.sh")
+set_tests_properties(foamRun.serialAndNp2 PROPERTIES LABELS "case;parallel" PROCESSORS 2 TIMEOUT 300)
