@@ -1,4 +1,4 @@
-"""Read OpenFOAM ASCII field files (volume fields and lagrangian IOFields) into numpy.
+"""Read OpenFOAM field files (volume fields; lagrangian IOFields, ASCII or binary) into numpy.
 
 Only what the tests need: the internalField of a vol*Field (uniform or nonuniform)
 and plain lagrangian IOField lists (scalar, label or vector).
@@ -40,9 +40,50 @@ def read_internal_field(path, ncells=None):
     return _parse_list(m.group(2), n)
 
 
+_COMPONENTS = {"scalarField": 1, "labelField": 1, "vectorField": 3, "tensorField": 9,
+               "symmTensorField": 6, "sphericalTensorField": 1}
+
+
+def _binary_cloud_field(raw, path):
+    """A binary IOField: header, then 'n' and '(' and n raw values and ')'."""
+    end = raw.index(b"}", raw.index(b"FoamFile"))
+    header = raw[:end].decode("ascii", "replace")
+    cls = re.search(r"class\s+(\w+)\s*;", header).group(1)
+    arch = re.search(r'arch\s+"([^"]*)"', header)
+    label_bytes = 8 if arch and "label=64" in arch.group(1) else 4
+    scalar_bytes = 4 if arch and "scalar=32" in arch.group(1) else 8
+    if cls not in _COMPONENTS:
+        raise ValueError(path + ": binary class " + cls + " not supported")
+    body = raw[end + 1:]
+    body = re.sub(rb"//[^\n]*", b"", body, count=1)    # the '// * * *' banner
+    m = re.match(rb"\s*(\d+)\s*\(", body)
+    if not m:
+        m0 = re.match(rb"\s*0\s*", body)
+        if m0:
+            return np.zeros((0,))
+        raise ValueError(path + ": not a binary IOField list")
+    n = int(m.group(1))
+    ncomp = _COMPONENTS[cls]
+    if cls == "labelField":
+        dtype = np.dtype("<i8" if label_bytes == 8 else "<i4")
+    else:
+        dtype = np.dtype("<f8" if scalar_bytes == 8 else "<f4")
+    start = m.end()
+    data = np.frombuffer(body[start:start + n*ncomp*dtype.itemsize], dtype=dtype)
+    if body[start + n*ncomp*dtype.itemsize:start + n*ncomp*dtype.itemsize + 1] != b")":
+        raise ValueError(path + ": binary list of %d values not closed by ')'" % n)
+    arr = data.astype(float).reshape(n, ncomp)
+    return arr[:, 0] if ncomp == 1 else arr
+
+
 def read_cloud_field(path):
-    """A lagrangian IOField (one value per particle): (n,) or (n, 3)."""
-    text = _strip_header(open(path).read()).strip()
+    """A lagrangian IOField (one value per particle): (n,) or (n, 3); ASCII or binary
+    (writeFormat binary: the values are read bit for bit)."""
+    raw = open(path, "rb").read()
+    head = raw[:raw.find(b"}") + 1] if b"FoamFile" in raw[:2000] else b""
+    if re.search(rb"format\s+binary\s*;", head):
+        return _binary_cloud_field(raw, path)
+    text = _strip_header(raw.decode()).strip()
     m = re.match(r"(\d+)\s*\((.*)\)\s*$", text, flags=re.S)
     if not m:
         m0 = re.match(r"0\s*\(\s*\)", text)

@@ -27,6 +27,10 @@ cp -r "$tut/0.orig" "$tut/constant" "$tut/system" "$c/"
 rm -rf "$c/constant/polyMesh" "$c/constant/cellDecomposition" "$c/constant/driveGradient" \
     "$c/system/bfcMeshDict" "$c/system/decomposeParDict" "$c/system/endTime"
 run() { ( cd "$c" && "$@" > "log.$1" 2>&1 ) || { echo "FAIL: $*"; tail -20 "$c/log.$1"; exit 1; }; }
+# the tutorial writes binary; this copy uses its ASCII option (tests/tools/foamFieldIO.py
+# reads the volume fields alphac and V in ASCII only)
+sed -i 's/^writeFormat .*/writeFormat     ascii;/' "$c/system/controlDict"
+grep -q "^writeFormat     ascii;" "$c/system/controlDict" || { echo "FAIL: writeFormat not set"; exit 1; }
 
 # the tutorial's mesh (half the periodicPipe4Blocks resolution, as its Allrun makes it)
 sed -e 's/^n      12;/n      6; /' -e 's/^nz     36;/nz     18; /' \

@@ -36,3 +36,13 @@ add_test(NAME demParticleFoam.progressTable COMMAND bash "${dir}/cloud/progressT
 set_tests_properties(demParticleFoam.progressTable PROPERTIES LABELS case TIMEOUT 300)
 add_test(NAME demParticleFoam.progressTable.np2 COMMAND bash "${dir}/cloud/progressTable.sh" 2)
 set_tests_properties(demParticleFoam.progressTable.np2 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 300)
+# Binary output (issue 16): restarts bitwise in binary, serial and on 2 processors; ASCII and
+# binary runs equal, decomposePar/reconstructPar, foamToVTK, demMixingAnalysis, demPathlines
+add_test(NAME demParticleFoam.restartContinues.binary COMMAND bash "${dir}/cloud/restart.sh")
+set_tests_properties(demParticleFoam.restartContinues.binary
+    PROPERTIES LABELS case TIMEOUT 600 ENVIRONMENT "DEM_WRITE_FORMAT=binary")
+add_test(NAME demParticleFoam.restartContinues.binary.np2 COMMAND bash "${dir}/cloud/restart.sh" 2)
+set_tests_properties(demParticleFoam.restartContinues.binary.np2
+    PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600 ENVIRONMENT "DEM_WRITE_FORMAT=binary")
+add_test(NAME demCloudIO.binaryOutput COMMAND bash "${dir}/io/binaryOutput.sh")
+set_tests_properties(demCloudIO.binaryOutput PROPERTIES LABELS case TIMEOUT 300)

@@ -1,6 +1,7 @@
 # Shared set-up of the scripted DEM case tests (sourced): the demBox fixture, shaken
 # (random velocities of up to 1 m/s per component, restitution as in Table 1), run for
 # 'endTime' with writes every 'writeInterval'. Usage: demBoxCase <dir> <endTime> <writeInterval>
+# (DEM_WRITE_FORMAT=binary|ascii overrides the fixture's writeFormat ascii)
 . "$DEM_TEST_TOP/etc/bashrc"
 
 demBoxCase()
@@ -11,6 +12,10 @@ demBoxCase()
             s/^writeControl .*/writeControl    runTime;/; s/^writeInterval .*/writeInterval   $writeInterval;/" \
         "$dir/system/controlDict"
     sed -i 's/^    seed        2021;/    seed        2021;\n    UFluctuation 1.0;/' "$dir/constant/demCloudProperties"
+    # DEM_WRITE_FORMAT=binary: the same case written in binary (default: the fixture's ascii)
+    if [ -n "${DEM_WRITE_FORMAT:-}" ]; then
+        sed -i "s/^writeFormat .*/writeFormat     $DEM_WRITE_FORMAT;/" "$dir/system/controlDict"
+    fi
     # DEM_ROLLING=epsd|constantTorque: the same box with rolling resistance (muR 0.2 for
     # every species and wall) and the per-contact output at each write time
     if [ -n "${DEM_ROLLING:-}" ]; then

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Case test: a run stopped at a write time and restarted from it continues as if it had
 # not stopped (positions, velocities and spins at the end equal, contact history read
-# back), serial or on N processors.
+# back), serial or on N processors; with DEM_WRITE_FORMAT=binary in binary (every
+# cloud file at the restart time checked to be binary; the equality is bitwise).
 #   restart.sh [N]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -32,6 +33,13 @@ sed -i "s/^startFrom .*/startFrom       latestTime;/; s/^endTime .*/endTime     
 run "$work/restarted"
 grep -q "contactHistory" <(ls "$work/restarted/$([ "$np" -gt 1 ] && echo processor0/)0.025/lagrangian/demCloud") \
     || { echo "FAIL: no contact history written at 0.025"; exit 1; }
+if [ "${DEM_WRITE_FORMAT:-ascii}" = binary ]; then
+    for f in x U omega d speciesId origId contactHistory contactHistoryKeys f torque positions; do
+        grep -aq "^    format      binary;" \
+            "$work/restarted/$([ "$np" -gt 1 ] && echo processor0/)0.025/lagrangian/demCloud/$f" \
+            || { echo "FAIL: $f at 0.025 is not binary"; exit 1; }
+    done
+fi
 if [ "$np" -gt 1 ]; then
     runIn "$work/straight" reconstructPar -latestTime
     runIn "$work/restarted" reconstructPar -latestTime
