@@ -46,3 +46,6 @@ set_tests_properties(demParticleFoam.restartContinues.binary.np2
     PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600 ENVIRONMENT "DEM_WRITE_FORMAT=binary")
 add_test(NAME demCloudIO.binaryOutput COMMAND bash "${dir}/io/binaryOutput.sh")
 set_tests_properties(demCloudIO.binaryOutput PROPERTIES LABELS case TIMEOUT 300)
+# Insertion from a CSV file, a List file and another case's cloud; the refusals (issue 16)
+add_test(NAME demInsertParticles.fromFilesAndCases COMMAND bash "${dir}/insertion/fileInsertion.sh")
+set_tests_properties(demInsertParticles.fromFilesAndCases PROPERTIES LABELS case TIMEOUT 300)

@@ -10,10 +10,14 @@ Group
 
 Description
     Places the particles of constant/demCloudProperties (species and
-    'insertion' sub-dictionaries) randomly and without overlap inside the
-    mesh, and writes them as the cloud at the start time. Repeatable (seeded)
-    and independent of the decomposition: run it serial before decomposePar,
-    or in parallel on the decomposed case, and the particle set is the same.
+    'insertion' sub-dictionaries) inside the mesh, and writes them as the
+    cloud at the start time: 'type random' (the default) randomly and without
+    overlap (demRandomInsertion.H); 'type file' from a CSV or OpenFOAM List
+    file, 'type case' from another case's cloud at one of its times
+    (demFileInsertion.H), refusing unknown species, overlaps and particles
+    outside the mesh with the file and line. Repeatable and independent of
+    the decomposition: run it serial before decomposePar, or in parallel on
+    the decomposed case, and the particle set is the same.
 
 Usage
     demInsertParticles [-parallel] [-overwrite]
@@ -24,7 +28,7 @@ Usage
 
 #include "fvCFD.H"
 #include "demSpeciesDict.H"
-#include "demRandomInsertion.H"
+#include "demFileInsertion.H"
 #include "demCloudIO.H"
 #include "cloud.H"
 
@@ -65,7 +69,7 @@ int main(int argc, char *argv[])
 
     const auto species = readDemSpeciesList(cloudDict);
     const demParticleColumns particles =
-        insertDemParticlesRandomly(mesh, cloudDict.subDict("insertion"), species);
+        insertDemParticles(mesh, cloudDict.subDict("insertion"), species);
 
     label nTotal = particles.size();
     scalar volume = 0;

@@ -19,6 +19,8 @@ Description
     \verbatim
     insertion
     {
+        type        random;            // optional (the default); file, case:
+                                       // demFileInsertion.H
         seed        2021;
         region
         {
