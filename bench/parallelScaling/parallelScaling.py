@@ -183,14 +183,19 @@ def clean_later_times(case, start):
 
 
 def parse_log(path):
+    """From the solver log: the progress table's last row (exchange share: the largest over
+    the processors), the balance line, and the DEM-only wall time per simulated second
+    (the master's 'DEM time' line)."""
+    sys.path.insert(0, os.path.join(ROOT, "tests", "tools"))
+    from demLogTable import read_progress
     text = open(path).read()
-    line = [l for l in text.splitlines() if "wall time per simulated s" in l]
-    dem = re.findall(r"wall time per simulated s ([0-9.e+-]+)", line[-1]) if line else []
-    share = re.findall(r"parallel exchange ([0-9.e+-]+) \.\. ([0-9.e+-]+) %", text)
+    rows = read_progress(text)[0]
+    last = rows[-1] if rows else {}
     imb = re.findall(r"imbalance max/mean ([0-9.e+-]+)", text)
-    n = re.findall(r"particles (\d+),", line[-1]) if line else []
-    return dict(share=share[-1] if share else None, imbalance=imb[-1] if imb else None,
-                particles=n[0] if n else "?", dem=float(dem[0]) if dem else None)
+    dem = re.findall(r"DEM wall time per simulated s ([0-9.e+-]+)", text)
+    return dict(share=last.get("exchange [%]") if last.get("exchange [%]", "-") != "-" else None,
+                imbalance=imb[-1] if imb else None, particles=last.get("particles", "?"),
+                dem=float(dem[-1]) if dem else None)
 
 
 def run_scene(case, solver, split, start, ranks, repeat):
@@ -289,8 +294,7 @@ def main():
             dbest = min(dem[np_]) if dem[np_] else None
             rows.append((name, i["particles"], np_, best, spread, base/best, base/best/np_,
                          "%.2f (%.2f)" % (dbest, dbase/dbest) if dbest and dbase else "-",
-                         "%s .. %s %%" % (round(float(i["share"][0])), round(float(i["share"][1])))
-                         if i["share"] else "-", i["imbalance"] or "-"))
+                         "%s %%" % i["share"] if i["share"] else "-", i["imbalance"] or "-"))
         if name in ("drum20k", "drum200k") and not a.no_liggghts:
             lt = liggghts_scaling(work, SCENES[name]["n"], a.repeat)
             if lt:
@@ -302,7 +306,7 @@ def main():
     print()
     print("| scene | particles | ranks | wall s of the solver (fastest of %d) | spread | speed-up "
           "| efficiency | DEM wall s per simulated s (speed-up) "
-          "| exchange share of DEM time (busiest .. idlest) | imbalance max/mean |" % a.repeat)
+          "| exchange share of DEM time (largest over ranks) | imbalance max/mean |" % a.repeat)
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print("| %s | %s | %d | %.1f | %.0f %% | %.2f | %.2f | %s | %s | %s |"

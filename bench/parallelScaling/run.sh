@@ -13,7 +13,7 @@ endTime=${1:-0.8}
 work=$(mktemp -d "${TMPDIR:-/tmp}/demBench-parallel-XXXXXX")
 trap 'rm -rf "$work"' EXIT
 
-echo "| case | ranks | particles | wall s per simulated s | exchange share (busiest .. idlest rank) |"
+echo "| case | ranks | particles | wall s per simulated s | exchange share (largest over ranks) |"
 echo "|---|---|---|---|---|"
 for case in H-N3A3 H-N6A3 I-N3A3 I-N6A3; do
     src="$top/tutorials/rotatingCylinder/$case"
@@ -41,11 +41,10 @@ DICT
             ( cd "$c" && decomposePar > log.dp 2>&1 && \
               mpirun -np "$np" --oversubscribe demParticleFoam -parallel > log.run 2>&1 )
         fi
-        line=$(grep "wall time per simulated s" "$c/log.run" | tail -1)
-        n=$(echo "$line" | sed 's/.*particles \([0-9]*\),.*/\1/')
-        w=$(echo "$line" | sed 's/.*wall time per simulated s \([0-9.e+-]*\) s.*/\1/')
-        x=$(echo "$line" | grep -o "parallel exchange [0-9.e+-]* .. [0-9.e+-]*" \
-            | awk '{printf "%.0f .. %.0f %%", $3, $5}' || true)
+        read -r n w x < <("$DEM_PYTHON" -c "import sys; sys.path.insert(0, '$top/tests/tools')
+from demLogTable import read_progress
+r = read_progress(open('$c/log.run').read())[0][-1]
+print(r['particles'], r['wall/sim [s/s]'], r['exchange [%]'] + ' %')")
         printf "| %s | %s | %s | %.1f | %s |\n" "$case" "$np" "$n" "$w" "$x"
     done
 done
