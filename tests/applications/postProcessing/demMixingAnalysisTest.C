@@ -6,11 +6,14 @@
 //   time 2: a layered bed (A3 on top, up = +y): exact top-layer height and
 //           shares, mean heights, surface heights;
 // histograms sum to the species counts; decomposed on 4 processors the
-// utility writes the same numbers; bad dictionaries are refused by name.
+// utility writes the same numbers; bad dictionaries are refused by name;
+// a crafted cloud with known end-zone shares, cross-section angles and a
+// cosine bed surface (endZones, crossSection, bedform).
 #include "demPostTestSupport.H"
 #include "demCloudIO.H"
 #include "Random.H"
 #include "OSspecific.H"
+#include "mathematicalConstants.H"
 
 #include <algorithm>
 #include <cmath>
@@ -264,6 +267,11 @@ TEST(demMixingAnalysis, badDictionariesAreRefusedByKeyword)
         {"s/max         (0.05 0.05 0.09)/max (0.05 0 0.09)/", "grid sampling needs max > min"},
         {"s/topLayerPercentile  80/topLayerPercentile 120/", "'topLayerPercentile' must be a percentage"},
         {"s/largeSpecies        A3/largeSpecies XX/", "'largeSpecies' XX is not a species"},
+        {"$a endZones { width 0.05; }", "'width' must be in (0, L/2]"},
+        {"$a endZones { width 0; }", "'width' must be in (0, L/2]"},
+        {"$a crossSection { up (0 1 0); rising (0 -2 0); }", "'rising' (0 -2 0) must have a part normal"},
+        {"$a crossSection { up (0 0 1); rising (1 0 0); }", "'up' (0 0 1) is along the axis"},
+        {"$a crossSection { rising (1 0 0); nSectors 1; }", "'nSectors' must be an integer >= 2"},
     };
     for (const auto& b : bad)
     {
@@ -293,4 +301,105 @@ TEST(demMixingAnalysis, cylindricalSamplingOfTheSegregatedCloud)
     // the random mixture: about 6 particles per cell, so M = 1 within its (larger) noise
     EXPECT_GT(mix.at(1, "Lacey_N3"), 0.6);
     EXPECT_LT(mix.at(1, "Lacey_N3"), 1.4);
+}
+
+
+TEST(demMixingAnalysis, endZonesCrossSectionAndBedformOfACraftedCloud)
+{
+    demTest::foamCase c("demAnalysisBox");
+    ASSERT_EQ(c.run("blockMesh"), 0);
+    // A3 made large (6.4 mm) so that the uniform expectation differs by species
+    ASSERT_EQ(c.run("sed -i '/^    A3/,/}/s/diameter    3.3e-3/diameter    6.4e-3/' constant/demCloudProperties"
+                    " && grep -q 'diameter    6.4e-3' constant/demCloudProperties"), 0);
+    ASSERT_EQ(c.run("printf 'endZones { width 0.0064; }\\ncrossSection { up (0 1 0); rising (1 0 0); "
+                    "nSectors 4; }\\n' >> system/demMixingAnalysisDict"), 0);
+    const scalar d[2] = {3.3e-3, 6.4e-3};
+    const scalar deg = constant::mathematical::pi/180;
+    fvMesh& mesh = c.mesh();
+
+    // time 0: N3 (k = 0) 10 + 10 at the ends, 80 in the middle, all at 30 deg
+    // toward the rising wall; A3 (k = 1) 3 + 2 at the ends, 45 in the middle, at -45 deg
+    demParticleColumns p;
+    label id = 0;
+    auto add = [&](label k, scalar z, scalar psi, label count)
+    {
+        for (label i = 0; i < count; ++i)
+        {
+            const scalar r = 0.01 + 1e-4*i;     // the angle does not depend on r
+            p.append(vector(0.025 + r*std::sin(psi*deg), 0.025 - r*std::cos(psi*deg), z),
+                     Zero, Zero, d[k], k, 0, id++);
+        }
+    };
+    add(0, 3e-3, 30, 10); add(0, 87e-3, 30, 10); add(0, 45e-3, 30, 80);
+    add(1, 5e-3, -45, 3); add(1, 85e-3, -45, 2); add(1, 45e-3, -45, 45);
+    writeDemCloud(mesh, "demCloud", p);
+
+    // time 1: one N3 per axial bin, the surface a cosine of amplitude 2 mm
+    c.runTime().setTime(scalar(1), 1);
+    demParticleColumns w;
+    const scalar twoPi = constant::mathematical::twoPi;
+    for (label b = 0; b < 6; ++b)
+    {
+        w.append(vector(0.025, 0.025 + 2e-3*std::cos(twoPi*b/6), (b + 0.5)*0.015),
+                 Zero, Zero, d[0], 0, 0, b);
+    }
+    writeDemCloud(mesh, "demCloud", w);
+
+    ASSERT_EQ(c.run("demMixingAnalysis"), 0) << "see " << c.dir() << "/log.demMixingAnalysis";
+    const std::string out = c.dir() + "/postProcessing/demMixingAnalysis/";
+
+    const demTest::table ez = demTest::readTable(out + "endZones.dat");
+    ASSERT_EQ(ez.rows.size(), 2u);
+    EXPECT_EQ(ez.at(0, "nEnd"), 25);
+    EXPECT_EQ(ez.at(0, "nMiddle"), 125);
+    EXPECT_NEAR(ez.at(0, "endShare_N3"), 20.0/25, 1e-12);
+    EXPECT_NEAR(ez.at(0, "endShare_A3"), 5.0/25, 1e-12);
+    EXPECT_NEAR(ez.at(0, "middleShare_N3"), 80.0/125, 1e-12);
+    EXPECT_NEAR(ez.at(0, "middleShare_A3"), 45.0/125, 1e-12);
+    EXPECT_NEAR(ez.at(0, "endFraction_N3"), 0.2, 1e-12);
+    EXPECT_NEAR(ez.at(0, "endFraction_A3"), 0.1, 1e-12);
+    // uniform centres: 2 (w - d/2)/(L - d)
+    EXPECT_NEAR(ez.at(0, "endExcess_N3"), 0.2/(2*(6.4e-3 - 1.65e-3)/(0.09 - 3.3e-3)), 1e-9);
+    EXPECT_NEAR(ez.at(0, "endExcess_A3"), 0.1/(2*(6.4e-3 - 3.2e-3)/(0.09 - 6.4e-3)), 1e-9);
+
+    const demTest::table cs = demTest::readTable(out + "crossSection.dat");
+    ASSERT_EQ(cs.rows.size(), 2u);
+    EXPECT_NEAR(cs.at(0, "meanAngle_N3"), 30, 1e-9);
+    EXPECT_NEAR(cs.at(0, "meanAngle_A3"), -45, 1e-9);
+    // mean of all: (100*30 - 50*45)/150 = 5 deg
+    EXPECT_NEAR(cs.at(0, "dAngle_N3"), 25, 1e-9);
+    EXPECT_NEAR(cs.at(0, "dAngle_A3"), -50, 1e-9);
+    const demTest::table cd = demTest::readTable(out + "crossSectionDistribution.dat");
+    ASSERT_EQ(cd.rows.size(), 8u);
+    const double angle[4] = {-135, -45, 45, 135}, nN3[4] = {0, 0, 100, 0}, nA3[4] = {0, 50, 0, 0};
+    for (size_t b = 0; b < 4; ++b)
+    {
+        EXPECT_NEAR(cd.at(b, "angle"), angle[b], 1e-9);
+        EXPECT_EQ(cd.at(b, "n_N3"), nN3[b]) << "sector " << b;
+        EXPECT_EQ(cd.at(b, "n_A3"), nA3[b]) << "sector " << b;
+    }
+
+    // bedform: the time-0 surface has empty bins (nan); time 1 is the cosine
+    const demTest::table bf = demTest::readTable(out + "bedform.dat");
+    ASSERT_EQ(bf.rows.size(), 2u);
+    EXPECT_TRUE(std::isnan(bf.at(0, "rmsSurface")));
+    EXPECT_NEAR(bf.at(1, "meanSurface"), d[0]/2, 1e-12);
+    EXPECT_NEAR(bf.at(1, "rmsSurface"), 2e-3/std::sqrt(2.0), 1e-12);
+    EXPECT_NEAR(bf.at(1, "halfRange"), 2e-3, 1e-12);
+    EXPECT_EQ(bf.at(1, "dominantMode"), 1);
+    EXPECT_NEAR(bf.at(1, "dominantAmplitude"), 2e-3, 1e-12);
+    EXPECT_NEAR(bf.at(1, "dominantWavelength"), 0.09, 1e-12);
+    EXPECT_NEAR(bf.at(1, "a_2"), 0, 1e-12);
+    EXPECT_NEAR(bf.at(1, "a_3"), 0, 1e-12);
+
+    // the plots of the new tables
+    const std::string plot = demTest::projectDir()
+        + "/applications/utilities/postProcessing/demMixingAnalysis/plotMixing.py";
+    const char* py = std::getenv("DEM_PYTHON");
+    ASSERT_EQ(c.run(std::string(py ? py : "/usr/bin/python3") + " " + plot), 0)
+        << "see " << c.dir() << "/log.python3";
+    for (const char* png : {"endZones.png", "crossSection.png", "bedform.png"})
+    {
+        EXPECT_GT(fileSize(out + png), 1000) << png;
+    }
 }

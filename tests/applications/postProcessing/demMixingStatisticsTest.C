@@ -1,7 +1,8 @@
 // The statistics of demMixingAnalysis on synthetic counts: Lacey's index is 0
 // for pure sampling cells and about 1 for a random mixture; the axial
 // segregation index is 1 for pure axial bins; the cylindrical frame and the
-// percentile bisection.
+// percentile bisection; the end-zone expectation of uniform centres, the
+// cross-section angle and the spectrum of a bed-surface profile.
 #include "demMixingStatistics.H"
 #include "Random.H"
 
@@ -94,4 +95,75 @@ TEST(demMixingStatistics, percentileBisection)
     // 80 %: the height below which 8 of the 10 values lie is 0.8
     EXPECT_NEAR(bisectPercentile(below, 0, 1, 0.8, 10, 1e-12), 0.8, 1e-11);
     EXPECT_NEAR(bisectPercentile(below, 0, 1, 1.0, 10, 1e-12), 1.0, 1e-11);
+}
+
+
+TEST(demMixingStatistics, endZonesOfUniformCentres)
+{
+    // centres of d = 2 reach [1, 99] of L = 100: zones of width 10 hold 9 + 9 of 98
+    EXPECT_NEAR(uniformEndFraction(10, 2, 100), 18.0/98.0, 1e-14);
+    // a zone narrower than the radius cannot hold a centre
+    EXPECT_EQ(uniformEndFraction(0.5, 2, 100), 0);
+    // half-length zones hold everything
+    EXPECT_NEAR(uniformEndFraction(50, 2, 100), 1, 1e-14);
+    EXPECT_TRUE(std::isnan(uniformEndFraction(10, 100, 100)));
+
+    // sampled: the fraction of uniform centres in the zones matches
+    Random rnd(7);
+    const label n = 200000;
+    label in = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar s = 1 + 98*rnd.sample01<scalar>();
+        if (inEndZone(s, 10, 100)) ++in;
+    }
+    EXPECT_NEAR(scalar(in)/n, 18.0/98.0, 4*std::sqrt(0.18*0.82/n));
+    EXPECT_TRUE(inEndZone(0, 10, 100));
+    EXPECT_TRUE(inEndZone(100, 10, 100));
+    EXPECT_FALSE(inEndZone(50, 10, 100));
+    EXPECT_FALSE(inEndZone(-1, 10, 100));
+}
+
+
+TEST(demMixingStatistics, crossSectionAngleFromTheBottomTowardTheRisingWall)
+{
+    axisFrame f;
+    f.origin = vector(1, 1, 0);
+    f.setAxis(vector(0, 0, 1));
+    const vector up(0, 2, 0.5), rising(3, 0, 0);   // parts along the axis are dropped
+    const scalar pi = constant::mathematical::pi;
+    EXPECT_NEAR(bedAngle(f, vector(1, 0, 7), up, rising), 0, 1e-14);
+    EXPECT_NEAR(bedAngle(f, vector(2, 1, 7), up, rising), pi/2, 1e-14);
+    EXPECT_NEAR(bedAngle(f, vector(0, 1, 7), up, rising), -pi/2, 1e-14);
+    EXPECT_NEAR(bedAngle(f, vector(1 + 0.5, 1 - std::sqrt(3.0)/2, 0), up, rising), pi/6, 1e-14);
+    EXPECT_NEAR(std::abs(bedAngle(f, vector(1, 2, 7), up, rising)), pi, 1e-14);
+    // the other rising side mirrors the angle
+    EXPECT_NEAR(bedAngle(f, vector(2, 1, 7), up, -rising), -pi/2, 1e-14);
+}
+
+
+TEST(demMixingStatistics, surfaceSpectrumOfKnownProfiles)
+{
+    const label N = 18;
+    const scalar twoPi = constant::mathematical::twoPi;
+    scalarField h(N);
+    for (label j = 0; j < N; ++j)
+    {
+        h[j] = 3 + 0.5*std::cos(twoPi*2*j/N + 0.3) + 0.1*std::sin(twoPi*5*j/N)
+          + 0.2*(j % 2 ? -1 : 1);
+    }
+    const scalarField a = profileSpectrum(h);
+    ASSERT_EQ(a.size(), N/2 + 1);
+    for (label m = 0; m <= N/2; ++m)
+    {
+        const scalar expected = m == 0 ? 3 : m == 2 ? 0.5 : m == 5 ? 0.1 : m == 9 ? 0.2 : 0;
+        EXPECT_NEAR(a[m], expected, 1e-12) << "mode " << m;
+    }
+    // odd length: no Nyquist mode
+    scalarField g(7);
+    for (label j = 0; j < 7; ++j) g[j] = std::cos(twoPi*3*j/7);
+    const scalarField b = profileSpectrum(g);
+    ASSERT_EQ(b.size(), 4);
+    EXPECT_NEAR(b[3], 1, 1e-12);
+    EXPECT_NEAR(b[1], 0, 1e-12);
 }

@@ -11,8 +11,10 @@ Group
 Description
     Mixing and segregation of a DEM cloud, per species and over the written
     times: axial and radial distributions about a user axis, centres of mass,
-    Lacey's mixing index, an axial segregation index and (optional 'bed'
-    sub-dictionary) the vertical segregation and surface of a settled bed.
+    Lacey's mixing index, an axial segregation index and, optionally, the
+    species shares of the end zones ('endZones'), the species shares by angle
+    across the bed's cross-section ('crossSection'), and the vertical
+    segregation, surface and bedform spectrum of a settled bed ('bed').
     Formulas: demMixingStatistics.H and docs/analysis.md.
 
     Every processor bins its own particles; only the bin counts and sums are
@@ -39,11 +41,17 @@ Description
         bed/surface      | max or percentile (per axial bin)  | no  | max
         bed/surfacePercentile | percentile for surface percentile | no | 95
         bed/largeSpecies | species whose top-layer share is reported | no | largest diameter
+        endZones/width   | zone at each end, centres within it [m], (0, L/2] | no |
+        crossSection/up  | upward direction                   | no  | -g (constant/g)
+        crossSection/rising | side of the rising wall (normal to axis and up) | crossSection |
+        crossSection/nSectors | angle bins over (-180, 180] deg | no | 36
     \endtable
 
     Output, in postProcessing/demMixingAnalysis/ (one row per time, or per
     time and bin): mixing.dat, centreOfMass.dat, axialDistribution.dat,
-    radialDistribution.dat and, with 'bed', bed.dat and bedSurface.dat.
+    radialDistribution.dat; with 'endZones' endZones.dat; with
+    'crossSection' crossSection.dat and crossSectionDistribution.dat; with
+    'bed' bed.dat, bedSurface.dat and bedform.dat.
     plotMixing.py turns them into PNG plots.
 
 Usage
@@ -156,6 +164,22 @@ struct bedSettings
 };
 
 
+struct endZoneSettings
+{
+    bool enabled = false;
+    scalar width = 0;
+};
+
+
+struct crossSectionSettings
+{
+    bool enabled = false;
+    vector up = vector(0, 1, 0);
+    vector rising = vector(1, 0, 0);
+    label nSectors = 36;
+};
+
+
 struct settings
 {
     word cloudName;
@@ -164,7 +188,35 @@ struct settings
     label nRadialBins = 1;
     samplingCells sampling;
     bedSettings bed;
+    endZoneSettings endZones;
+    crossSectionSettings crossSection;
 };
+
+
+//- 'up' of a sub-dictionary, or -g of constant/g
+vector upDirection(const dictionary& d, const fvMesh& mesh)
+{
+    if (d.found("up")) return nonZeroVector(d, "up");
+    IOobject gIO
+    (
+        "g", mesh.time().constant(), mesh,
+        IOobject::MUST_READ, IOobject::NO_WRITE
+    );
+    if (!gIO.typeHeaderOk<uniformDimensionedVectorField>(true))
+    {
+        FatalIOErrorInFunction(d)
+            << "No 'up' direction given and no constant/g to take it "
+            << "from" << exit(FatalIOError);
+    }
+    const uniformDimensionedVectorField g(gIO);
+    if (mag(g.value()) < VSMALL)
+    {
+        FatalIOErrorInFunction(d)
+            << "constant/g is zero: give the 'up' direction"
+            << exit(FatalIOError);
+    }
+    return -g.value();
+}
 
 
 settings readSettings
@@ -242,32 +294,7 @@ settings readSettings
     {
         const dictionary& bd = *bdPtr;
         s.bed.enabled = bd.getOrDefault<bool>("enabled", true);
-        if (bd.found("up"))
-        {
-            s.bed.up = nonZeroVector(bd, "up");
-        }
-        else
-        {
-            IOobject gIO
-            (
-                "g", mesh.time().constant(), mesh,
-                IOobject::MUST_READ, IOobject::NO_WRITE
-            );
-            if (!gIO.typeHeaderOk<uniformDimensionedVectorField>(true))
-            {
-                FatalIOErrorInFunction(bd)
-                    << "No 'up' direction given and no constant/g to take it "
-                    << "from" << exit(FatalIOError);
-            }
-            const uniformDimensionedVectorField g(gIO);
-            if (mag(g.value()) < VSMALL)
-            {
-                FatalIOErrorInFunction(bd)
-                    << "constant/g is zero: give the 'up' direction"
-                    << exit(FatalIOError);
-            }
-            s.bed.up = -g.value();
-        }
+        s.bed.up = upDirection(bd, mesh);
         s.bed.up /= mag(s.bed.up);
         s.bed.topPercentile = percentEntry(bd, "topLayerPercentile", 80);
         const word surf = bd.getOrDefault<word>("surface", "max");
@@ -294,6 +321,53 @@ settings readSettings
         else
         {
             s.bed.largeSpecies = findMax(speciesDiameter);
+        }
+    }
+
+    const dictionary* ezPtr = dict.findDict("endZones");
+    if (ezPtr)
+    {
+        s.endZones.enabled = true;
+        s.endZones.width = ezPtr->get<scalar>("width");
+        if (!(s.endZones.width > 0 && s.endZones.width <= s.frame.length/2))
+        {
+            FatalIOErrorInFunction(*ezPtr)
+                << "'width' must be in (0, L/2] = (0, " << s.frame.length/2
+                << "] m (axis/length L), got " << s.endZones.width
+                << exit(FatalIOError);
+        }
+    }
+
+    const dictionary* csPtr = dict.findDict("crossSection");
+    if (csPtr)
+    {
+        const dictionary& cd = *csPtr;
+        crossSectionSettings& c = s.crossSection;
+        c.enabled = true;
+        c.up = upDirection(cd, mesh);
+        c.rising = nonZeroVector(cd, "rising");
+        const vector& a = s.frame.axis;
+        const vector upN = c.up - (c.up & a)*a;
+        if (mag(upN) < 1e-6*mag(c.up))
+        {
+            FatalIOErrorInFunction(cd)
+                << "'up' " << c.up << " is along the axis " << a
+                << ": the cross-section has no bottom" << exit(FatalIOError);
+        }
+        const vector riseN = c.rising - (c.rising & a)*a - (c.rising & upN)*upN/magSqr(upN);
+        if (mag(riseN) < 1e-3*mag(c.rising))
+        {
+            FatalIOErrorInFunction(cd)
+                << "'rising' " << c.rising << " must have a part normal to "
+                << "the axis " << a << " and to 'up' " << c.up
+                << exit(FatalIOError);
+        }
+        c.nSectors = cd.getOrDefault<label>("nSectors", 36);
+        if (c.nSectors < 2)
+        {
+            FatalIOErrorInFunction(cd)
+                << "'nSectors' must be an integer >= 2, got " << c.nSectors
+                << exit(FatalIOError);
         }
     }
     return s;
@@ -427,6 +501,50 @@ int main(int argc, char *argv[])
         );
     }
 
+    std::unique_ptr<OFstream> endOs, csOs, csDistOs, formOs;
+    if (set.endZones.enabled)
+    {
+        endOs = openTable
+        (
+            outDir, "endZones.dat",
+            "time nEnd nMiddle" + perSpecies("endShare_", names)
+          + perSpecies("middleShare_", names) + perSpecies("endFraction_", names)
+          + perSpecies("endExcess_", names)
+          + "   (end zones: centres within width of s = 0 or L; share: of the "
+            "particles in the zones; fraction: of the species' particles; "
+            "excess: fraction over its value for centres uniform in [d/2, L - d/2])"
+        );
+    }
+    if (set.crossSection.enabled)
+    {
+        csOs = openTable
+        (
+            outDir, "crossSection.dat",
+            "time" + perSpecies("meanAngle_", names) + perSpecies("dAngle_", names)
+          + "   (angle about the axis in degrees, 0 at the bottom, > 0 toward "
+            "the rising wall; dAngle = mean of k - mean of all)"
+        );
+        csDistOs = openTable
+        (
+            outDir, "crossSectionDistribution.dat",
+            "time angle" + perSpecies("n_", names)
+          + "   (counts per angle sector, angle = sector centre in degrees)"
+        );
+    }
+    if (set.bed.enabled)
+    {
+        string modes;
+        for (label m = 1; m <= nA/2; ++m) modes += " a_" + Foam::name(m);
+        formOs = openTable
+        (
+            outDir, "bedform.dat",
+            "time meanSurface rmsSurface halfRange dominantMode dominantAmplitude"
+            " dominantWavelength" + modes
+          + "   (surface of bedSurface.dat about its mean; a_m: amplitude of "
+            "mode m, wavelength L/m, profile periodic over L; nan with an empty bin)"
+        );
+    }
+
     Info<< "demMixingAnalysis of cloud " << set.cloudName << ": "
         << nSp << " species " << names << ", " << nA << " axial and " << nR
         << " radial bins, " << nCells << " sampling cells" << nl << endl;
@@ -454,6 +572,9 @@ int main(int argc, char *argv[])
         vectorField sumX(nSp, Zero);
         label nOutside = 0;
         label nBadSpecies = 0;
+        scalarField nEnd(nSp, 0), sumAngle(nSp, 0);
+        const label nSec = set.crossSection.nSectors;
+        scalarField secN(set.crossSection.enabled ? nSec*nSp : 0, 0);
 
         for (label i = 0; i < p.size(); ++i)
         {
@@ -478,6 +599,24 @@ int main(int argc, char *argv[])
             if (rb >= 0) radialN[rb*nSp + k] += 1;
             const label c = set.sampling.cell(f, x);
             if (c >= 0) cellN[c*nSp + k] += 1;
+            if (set.endZones.enabled && inEndZone(s, set.endZones.width, f.length))
+            {
+                nEnd[k] += 1;
+            }
+            if (set.crossSection.enabled)
+            {
+                const scalar psi = bedAngle
+                (
+                    f, x, set.crossSection.up, set.crossSection.rising
+                );
+                sumAngle[k] += psi;
+                const label b = binIndex
+                (
+                    psi, -constant::mathematical::pi,
+                    constant::mathematical::pi, nSec
+                );
+                if (b >= 0) secN[b*nSp + k] += 1;
+            }
         }
         reduce(nBadSpecies, sumOp<label>());
         if (nBadSpecies)
@@ -496,6 +635,9 @@ int main(int argc, char *argv[])
         reduce(sumS, sumOp<scalarField>());
         reduce(sumR, sumOp<scalarField>());
         reduce(sumX, sumOp<vectorField>());
+        reduce(nEnd, sumOp<scalarField>());
+        reduce(sumAngle, sumOp<scalarField>());
+        reduce(secN, sumOp<scalarField>());
 
         const scalar sAll = sum(sumS)/sum(n);
         if (mixingOs)
@@ -544,6 +686,50 @@ int main(int argc, char *argv[])
                 *radialOs << nl;
             }
             radialOs->flush();
+        }
+
+        if (endOs)
+        {
+            OFstream& os = *endOs;
+            const scalar nE = sum(nEnd);
+            const scalar nM = sum(n) - nE;
+            os << runTime.timeName() << ' ' << nE << ' ' << nM;
+            for (label k = 0; k < nSp; ++k) os << ' ' << (nE > 0 ? nEnd[k]/nE : NaN);
+            for (label k = 0; k < nSp; ++k)
+            {
+                os << ' ' << (nM > 0 ? (n[k] - nEnd[k])/nM : NaN);
+            }
+            for (label k = 0; k < nSp; ++k) os << ' ' << (n[k] > 0 ? nEnd[k]/n[k] : NaN);
+            for (label k = 0; k < nSp; ++k)
+            {
+                const scalar fU =
+                    uniformEndFraction(set.endZones.width, diam[k], f.length);
+                os << ' ' << (n[k] > 0 && fU > 0 ? nEnd[k]/n[k]/fU : NaN);
+            }
+            os << endl;
+        }
+        if (csOs)
+        {
+            const scalar deg = 180/constant::mathematical::pi;
+            const scalar meanAll = sum(sumAngle)/sum(n);
+            OFstream& os = *csOs;
+            os << runTime.timeName();
+            for (label k = 0; k < nSp; ++k)
+            {
+                os << ' ' << (n[k] > 0 ? deg*sumAngle[k]/n[k] : NaN);
+            }
+            for (label k = 0; k < nSp; ++k)
+            {
+                os << ' ' << (n[k] > 0 ? deg*(sumAngle[k]/n[k] - meanAll) : NaN);
+            }
+            os << endl;
+            for (label b = 0; b < nSec; ++b)
+            {
+                *csDistOs << runTime.timeName() << ' ' << -180 + (b + 0.5)*360.0/nSec;
+                for (label k = 0; k < nSp; ++k) *csDistOs << ' ' << secN[b*nSp + k];
+                *csDistOs << nl;
+            }
+            csDistOs->flush();
         }
 
         if (!set.bed.enabled) continue;
@@ -649,6 +835,29 @@ int main(int argc, char *argv[])
                     << ' ' << surf[a] << ' ' << binN[a] << nl;
             }
             surfOs->flush();
+
+            // Bedform: the surface profile about its mean and its spectrum
+            OFstream& fs = *formOs;
+            fs << runTime.timeName();
+            bool complete = true;
+            for (const scalar x : surf) complete = complete && !std::isnan(x);
+            const label nModes = nA/2;
+            if (!complete || nModes < 1)
+            {
+                for (label i = 0; i < 6 + nModes; ++i) fs << ' ' << NaN;
+            }
+            else
+            {
+                const scalar mean = average(surf);
+                const scalarField a = profileSpectrum(surf);
+                label mDom = 1;
+                for (label m = 1; m <= nModes; ++m) if (a[m] > a[mDom]) mDom = m;
+                fs  << ' ' << mean << ' ' << std::sqrt(average(sqr(surf - mean)))
+                    << ' ' << 0.5*(max(surf) - min(surf)) << ' ' << mDom << ' '
+                    << a[mDom] << ' ' << f.length/mDom;
+                for (label m = 1; m <= nModes; ++m) fs << ' ' << a[m];
+            }
+            fs << endl;
         }
     }
 

@@ -32,6 +32,21 @@ Description
     0 for a mixture uniform along the axis, 1 when every axial bin holds one
     species only.
 
+    End zones (the reference's "N6 near both ends"): the particles whose
+    centre lies within w of either end of the axial range [0, L]. For species
+    k, f_k = n_k(end)/n_k is compared with the fraction its centres would have
+    if they were spread uniformly over the range a centre can reach,
+    [d_k/2, L - d_k/2] (uniformEndFraction): endExcess_k = f_k/f_k,uniform is
+    1 for no preference and > 1 for a species gathering at the ends, whatever
+    its diameter (a large particle's centre cannot come as close to a plate).
+
+    Cross-section angle: psi in (-pi, pi] about the axis, 0 straight down
+    (against 'up'), positive toward the rising wall (bedAngle).
+
+    Bedform spectrum: the amplitudes of the Fourier modes of a profile taken
+    as periodic over the axial length (the pipe is periodic), so that
+    h_j = a cos(2 pi m j/N + phi) gives amplitude a in mode m exactly.
+
 SourceFiles
     (header only)
 \*---------------------------------------------------------------------------*/
@@ -44,6 +59,7 @@ SourceFiles
 #include "labelList.H"
 #include "mathematicalConstants.H"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -230,6 +246,66 @@ scalar bisectPercentile
         if (countBelow(mid) >= target) hi = mid; else lo = mid;
     }
     return hi;
+}
+
+//- Fraction of a species' centres within w of either end of [0, L] when
+//  spread uniformly over their reachable range [d/2, L - d/2]
+inline scalar uniformEndFraction(scalar w, scalar d, scalar L)
+{
+    const scalar reach = L - d;
+    if (!(reach > 0)) return std::numeric_limits<scalar>::quiet_NaN();
+    const scalar inZone = 2*std::max(scalar(0), std::min(w, L/2) - d/2);
+    return std::min(scalar(1), inZone/reach);
+}
+
+
+//- Is s in an end zone of width w of [0, L]?
+inline bool inEndZone(scalar s, scalar w, scalar L)
+{
+    return (s >= 0 && s <= w) || (s <= L && s >= L - w);
+}
+
+
+//- Angle of x in the cross-section: 0 at the bottom (against up), positive
+//  toward 'rising'; up and rising need not be normal to the axis (their
+//  parts normal to it are used), in (-pi, pi]
+inline scalar bedAngle
+(
+    const axisFrame& f,
+    const vector& x,
+    const vector& up,
+    const vector& rising
+)
+{
+    const vector rel = x - f.origin;
+    const vector r = rel - (rel & f.axis)*f.axis;
+    vector down = -(up - (up & f.axis)*f.axis);
+    down /= mag(down);
+    vector side = rising - (rising & f.axis)*f.axis - (rising & down)*down;
+    side /= mag(side);
+    return std::atan2(r & side, r & down);
+}
+
+
+//- Amplitudes a_m, m = 0..N/2, of the discrete Fourier modes of a periodic
+//  profile h (a_0: the mean; a_m = 2|H_m|/N, the Nyquist mode |H_m|/N)
+inline scalarField profileSpectrum(const scalarField& h)
+{
+    const label N = h.size();
+    scalarField a(N/2 + 1, 0);
+    for (label m = 0; m <= N/2; ++m)
+    {
+        scalar re = 0, im = 0;
+        for (label j = 0; j < N; ++j)
+        {
+            const scalar phase = constant::mathematical::twoPi*m*j/N;
+            re += h[j]*std::cos(phase);
+            im -= h[j]*std::sin(phase);
+        }
+        const bool single = (m == 0) || (2*m == N);
+        a[m] = (single ? 1 : 2)*std::sqrt(re*re + im*im)/N;
+    }
+    return a;
 }
 
 } // End namespace demAnalysis

@@ -10,7 +10,12 @@ Usage: /usr/bin/python3 plotMixing.py [dataDir] [-o outDir] [-t time ...] [--tit
 Writes lacey.png (Lacey index vs time), segregation.png (axial segregation index and
 axial centre-of-mass offsets vs time), axialDistribution.png and radialDistribution.png
 (species fractions at the selected times), and with bed.dat: bedSegregation.png (mean
-height per species, large-species share in the top layer) and bedSurface.png.
+height per species, large-species share in the top layer), bedSurface.png and
+bedform.png (surface amplitude against time and its spectrum); with endZones.dat:
+endZones.png (share per species in the end zones against the middle, and the
+end excess over uniform centres); with crossSection.dat: crossSection.png
+(species share by angle across the bed, mean over the times, and the angle
+offsets against time).
 Needs numpy and matplotlib (Debian's /usr/bin/python3 has both).
 """
 import argparse
@@ -136,6 +141,68 @@ def plot_surface(surf, out, times, title):
     save(fig, out, "bedSurface.png")
 
 
+def plot_end_zones(ez, out, title):
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(6, 6), sharex=True)
+    for i, s in enumerate(species_of(ez, "endShare_")):
+        c = f"C{i}"
+        a1.plot(ez["time"], ez["endShare_" + s], "-", color=c, lw=1, label=s + " in the end zones")
+        a1.plot(ez["time"], ez["middleShare_" + s], "--", color=c, lw=1, label=s + " in the middle")
+        a2.plot(ez["time"], ez["endExcess_" + s], "-", color=c, lw=1, label=s)
+    a1.set_ylabel("number share")
+    a1.set_title(title + "end zones against the middle")
+    a1.legend(fontsize=7)
+    a2.axhline(1, color="grey", lw=0.8, ls="--")
+    a2.set_ylabel("end fraction / uniform")
+    a2.set_xlabel("time [s]")
+    a2.legend(fontsize=8)
+    save(fig, out, "endZones.png")
+
+
+def plot_cross_section(cs, dist, out, title):
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(6, 6.5))
+    sp = species_of(dist, "n_")
+    angles = np.unique(dist["angle"])
+    counts = np.array([[dist["n_" + s][dist["angle"] == a].sum() for a in angles] for s in sp])
+    total = counts.sum(axis=0)
+    used = total > 0.002 * total.sum()
+    for i, s in enumerate(sp):
+        share = np.where(total > 0, counts[i] / np.maximum(total, 1), np.nan)
+        a1.plot(angles[used], share[used], "o-", ms=3, label=s)
+    a1.set_xlabel("angle from the bottom [deg] (> 0: toward the rising wall)")
+    a1.set_ylabel("number share (all times)")
+    a1.set_title(title + "species share across the bed")
+    a1.legend(fontsize=8)
+    for s in species_of(cs, "dAngle_"):
+        a2.plot(cs["time"], cs["dAngle_" + s], "-", lw=1, label=s)
+    a2.axhline(0, color="grey", lw=0.8)
+    a2.set_xlabel("time [s]")
+    a2.set_ylabel("mean angle offset [deg]")
+    a2.legend(fontsize=8)
+    save(fig, out, "crossSection.png")
+
+
+def plot_bedform(bf, out, title):
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(6, 6.5))
+    t = bf["time"]
+    a1.plot(t, 1e3 * bf["rmsSurface"], "o-", ms=3, label="rms about the mean")
+    a1.plot(t, 1e3 * bf["halfRange"], "s-", ms=3, label="(max - min)/2")
+    a1.plot(t, 1e3 * bf["dominantAmplitude"], "^-", ms=3, label="dominant mode")
+    a1.set_xlabel("time [s]")
+    a1.set_ylabel("bedform amplitude [mm]")
+    a1.set_title(title + "bed surface amplitude along the axis")
+    a1.legend(fontsize=8)
+    modes = sorted((int(k[2:]) for k in bf if k.startswith("a_")))
+    if modes:
+        a = np.array([1e3 * bf[f"a_{m}"] for m in modes])
+        ok = np.all(np.isfinite(a), axis=0)
+        if ok.any():
+            im = a2.pcolormesh(t[ok], modes, a[:, ok], shading="nearest")
+            fig.colorbar(im, ax=a2, label="amplitude [mm]")
+    a2.set_xlabel("time [s]")
+    a2.set_ylabel("mode m (wavelength L/m)")
+    save(fig, out, "bedform.png")
+
+
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("dataDir", nargs="?", default="postProcessing/demMixingAnalysis")
@@ -167,6 +234,17 @@ def main(argv):
         plot_bed(read_table(bed_path), out, title)
         surf = read_table(os.path.join(a.dataDir, "bedSurface.dat"))
         plot_surface(surf, out, pick_times(surf["time"], a.times), title)
+        bf_path = os.path.join(a.dataDir, "bedform.dat")
+        if os.path.isfile(bf_path):
+            plot_bedform(read_table(bf_path), out, title)
+    ez_path = os.path.join(a.dataDir, "endZones.dat")
+    if os.path.isfile(ez_path):
+        plot_end_zones(read_table(ez_path), out, title)
+    cs_path = os.path.join(a.dataDir, "crossSection.dat")
+    if os.path.isfile(cs_path):
+        plot_cross_section(read_table(cs_path),
+                           read_table(os.path.join(a.dataDir, "crossSectionDistribution.dat")),
+                           out, title)
     return 0
 
 
