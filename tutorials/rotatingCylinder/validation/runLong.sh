@@ -3,15 +3,18 @@
 # (case, seed, variant), run serially under nice, then demMixingAnalysis over the
 # developed state.
 #   runLong.sh <case> <seed> [variant] [revolutions]
-#     case     H-N3A3 | H-N6A3 | I-N3A3 | I-N6A3
+#     case     H-N3A3 | H-N6A3 | I-N3A3 | I-N6A3 | H-N6A3-air (demPimpleFoam, one-way, in air)
 #     seed     demInsertParticles' insertion/seed
 #     variant  base (default) | wallMu0.1 | wallMu0.8 | wallE0.5 | rolling | hertz
-#     revolutions after the 0.5 s settling (default 100)
+#     revolutions after the 0.5 s settling (default 100); calling again with more
+#     revolutions continues the run from its last written time
+#   runLong.sh <case> <seed> [variant] [revolutions] pathlines
+#     after the run: a copy of its last time turns 5 s more, written every 0.05 s,
+#     for the pathlines of the developed bed (demPathlines, demGraphicProcess pathlines)
 # Runs go to $DEM_RUNS (default <project>/runs, git-ignored): <case>-<variant>-s<seed>/.
-# Writes every 0.25 s while it turns, then 5 s more every 0.05 s for the pathlines
-# of the developed bed (demPathlines on the last 5 s, demGraphicProcess pathlines).
+# Particles are written every 0.25 s (the analysis of the developed state needs no more).
 set -euo pipefail
-caseName=$1; seed=$2; variant=${3:-base}; revs=${4:-100}
+caseName=$1; seed=$2; variant=${3:-base}; revs=${4:-100}; step=${5:-turn}
 here=$(cd "$(dirname "$0")" && pwd)
 tut=$(cd "$here/.." && pwd)
 . "$tut/../../etc/bashrc"
@@ -27,13 +30,14 @@ if [ ! -d "$dir" ]; then
     cp "$tut/../meshes/drumOGrid/system/bfcMeshDict" "$dir/system/"
 fi
 cd "$dir"
+firstSetup=yes; [ -f .setupDone ] && firstSetup=no
 runApp() { echo "Running $* (log.$1)"; nice -n 19 "$@" > "log.$1" 2>&1 || { tail -25 "log.$1"; exit 1; }; }
 
 # End of the turning phase: settling 0.5 s + revs/0.93 s, on the 0.25 s grid
 tEnd=$(python3 -c "import math; print(math.ceil((0.5 + $revs/0.93)/0.25)*0.25)")
-tPath=$(python3 -c "print($tEnd + 5)")
 
 cp=constant/demCloudProperties
+if [ "$firstSetup" = yes ]; then
 cpc=../common/demCloudProperties.common
 sed -i "s/seed  *[0-9]*;/seed        $seed;/" $cp
 # no graphic process in the long runs (frames every 0.02 s for 100 s would be 5000 PNGs)
@@ -68,26 +72,53 @@ PY
         sed -i "s/^contactModel .*/contactModel    hertzMindlin;/; s/ kn 5.0e4;//" $cpc ;;
     *) echo "unknown variant $variant" >&2; exit 1 ;;
 esac
+touch .setupDone
+fi
 
-cd=system/controlDict
 setTimes() { # endTime writeInterval
     sed -i "/^endTime/d; /^writeInterval/d" ../common/controlDict.common
     printf 'endTime         %s;\nwriteInterval   %s;\n' "$1" "$2" >> ../common/controlDict.common
 }
-[ -f constant/polyMesh/faces ] || runApp bfcMesh
-[ -d 0/lagrangian/demCloud ] || runApp demInsertParticles
-setTimes "$tEnd" 0.25
-runApp demParticleFoam
-mv log.demParticleFoam log.demParticleFoam.turn
-setTimes "$tPath" 0.05
-runApp demParticleFoam
-cp "$tut/common/demMixingAnalysisDict" system/
-[ -f "$here/demMixingAnalysisDict.$caseName" ] && cp "$here/demMixingAnalysisDict.$caseName" system/demMixingAnalysisDict
-runApp demMixingAnalysis
-"$DEM_PYTHON" "$DEM_PROJECT_DIR/applications/utilities/postProcessing/demMixingAnalysis/plotMixing.py" \
-    postProcessing/demMixingAnalysis --title "$tag" > log.plotMixing 2>&1 || tail -5 log.plotMixing
-cp "$tut/common/demPathlinesDict" system/
-runApp demPathlines -time "$tEnd:"
-nice -n 19 demGraphicProcess pathlines --case . --title "$tag (last 5 s)" > log.demPathlinesPlot 2>&1 \
-    || tail -5 log.demPathlinesPlot
-echo "Done $tag: $dir"
+analyse() {
+    cp "$tut/common/demMixingAnalysisDict" system/
+    runApp demMixingAnalysis
+    "$DEM_PYTHON" "$DEM_PROJECT_DIR/applications/utilities/postProcessing/demMixingAnalysis/plotMixing.py" \
+        postProcessing/demMixingAnalysis --title "$1" > log.plotMixing 2>&1 || tail -5 log.plotMixing
+}
+if [ "$step" = turn ]; then
+    [ -f constant/polyMesh/faces ] || runApp bfcMesh
+    [ -d 0/lagrangian/demCloud ] || runApp demInsertParticles
+    [ -d 0.orig ] && [ ! -f 0/U ] && cp 0.orig/* 0/
+    setTimes "$tEnd" 0.25
+    last=$(foamListTimes -latestTime 2>/dev/null | tail -1)
+    # a time cut short by a kill (no cloud) would restart with no particles
+    if [ -n "$last" ] && [ "$last" != 0 ] && [ ! -f "$last/lagrangian/demCloud/positions" ]; then
+        echo "removing $last (no cloud written)"; rm -rf "$last"
+        last=$(foamListTimes -latestTime 2>/dev/null | tail -1)
+    fi
+    solver=$(foamDictionary -entry application -value system/controlDict)
+    echo "Running $solver from t = ${last:-0} to $tEnd (log.$solver.$tEnd)"
+    nice -n 19 "$solver" > "log.$solver.$tEnd" 2>&1 || { tail -25 "log.$solver.$tEnd"; exit 1; }
+    analyse "$tag"
+    echo "Done $tag to t = $tEnd: $dir"
+elif [ "$step" = pathlines ]; then
+    last=$(foamListTimes -latestTime | tail -1)
+    pdir="$top/$caseName-pathlines"
+    rm -rf "$pdir"; mkdir -p "$pdir"
+    cp -r constant system "$last" "$pdir/"
+    cp -r ../common "$top/common-pathlines"
+    cd "$pdir"
+    sed -i "s#../../common/#../../common-pathlines/#" constant/demCloudProperties system/controlDict
+    sed -i "/^endTime/d; /^writeInterval/d" ../common-pathlines/controlDict.common
+    tP=$(python3 -c "print($last + 5)")
+    printf 'endTime         %s;\nwriteInterval   0.05;\n' "$tP" >> ../common-pathlines/controlDict.common
+    runApp "$(foamDictionary -entry application -value system/controlDict)"
+    cp "$tut/common/demPathlinesDict" system/
+    runApp demPathlines -time "$last:"
+    nice -n 19 demGraphicProcess pathlines --case . --title "$tag, t = $last-$tP s" > log.demPathlinesPlot 2>&1 \
+        || tail -5 log.demPathlinesPlot
+    grep "lines;" log.demPathlinesPlot || true
+    echo "Pathlines of $tag: $pdir/postProcessing/demPathlines"
+else
+    echo "unknown step $step (turn or pathlines)" >&2; exit 1
+fi
