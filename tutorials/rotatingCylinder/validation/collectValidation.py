@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Table of the long drum runs for docs/validation.md (issue 14).
 
-Usage: collectValidation.py [--runs DIR] [--from-rev 10] [--out FILE.md] [--figs DIR]
+Usage: collectValidation.py [--runs DIR] [--from-rev 10] [--to-rev R] [--out FILE.md]
 
 Reads every run under DIR (default <project>/runs):
   ours:      <case>-<variant>-s<seed>/<case>/ (postProcessing/demMixingAnalysis/
@@ -111,6 +111,7 @@ def block_se(t, v, block):
 
 
 COUNTS = {"H-N3A3": {"N3": 150, "A3": 150}, "H-N6A3": {"N6": 50, "A3": 150},
+          "H-N6A3-air": {"N6": 50, "A3": 150},
           "I-N3A3": {"N3": 150, "A3": 150}, "I-N6A3": {"N6": 50, "A3": 150}}
 
 
@@ -124,14 +125,19 @@ def main(argv):
     here = os.path.dirname(os.path.abspath(__file__))
     ap.add_argument("--runs", default=os.path.join(here, "..", "..", "..", "runs"))
     ap.add_argument("--from-rev", type=float, default=10)
+    ap.add_argument("--to-rev", type=float, default=1e9, help="end of the window (default: the run's end)")
     ap.add_argument("--out", default=None)
     a = ap.parse_args(argv)
     t_from = T0 + a.from_rev / 0.93
+    t_to = T0 + a.to_rev / 0.93
+
+    def inw(t):
+        return (t >= t_from - 1e-9) & (t <= t_to + 1e-9)
 
     rows = []
     for top in sorted(glob.glob(os.path.join(a.runs, "*"))):
         name = os.path.basename(top)
-        m = re.match(r"(liggghts-)?([HI]-N[36]A3)-(?:([A-Za-z0-9.]+)-)?s(\d+)$", name)
+        m = re.match(r"(liggghts-)?([HI]-N[36]A3(?:-air)?)-(?:([A-Za-z0-9.]+)-)?s(\d+)$", name)
         if not m:
             continue
         lig, case, variant, seed = m.group(1), m.group(2), m.group(3) or "base", m.group(4)
@@ -151,31 +157,34 @@ def main(argv):
         add_bed_angle(cs, COUNTS[case])
         ez = read_dat(ezp)
         t = ez["time"]
-        sel = t >= t_from - 1e-9
+        sel = inw(t)
         s = {"case": case, "variant": variant, "seed": seed, "code": code,
              "tEnd": float(t[-1]), "revs": (float(t[-1]) - T0) * 0.93, "nTimes": int(sel.sum())}
+        i0 = int(np.argmin(np.abs(t - T0)))
+        big0 = [k for k in species if k != "A3"][0]
+        s["settledExcess"] = float(ez["endExcess_" + big0][i0])
         block = 5 / 0.93
         for k in species:
             for key, tab in (("endExcess_", ez), ("endShare_", ez), ("middleShare_", ez), ("dAngle_", cs)):
-                v = tab[key + k][tab["time"] >= t_from - 1e-9]
+                v = tab[key + k][inw(tab["time"])]
                 s[key + k] = float(np.nanmean(v)) if len(v) else float("nan")
-                s["se_" + key + k] = block_se(tab["time"][tab["time"] >= t_from - 1e-9], v, block)
-        v = cs["_bedAngle"][cs["time"] >= t_from - 1e-9]
+                s["se_" + key + k] = block_se(tab["time"][inw(tab["time"])], v, block)
+        v = cs["_bedAngle"][inw(cs["time"])]
         s["bedAngle"] = float(np.mean(v)) if len(v) else float("nan")
-        sl = slip[slip[:, 0] >= t_from - 1e-9] if len(slip) else slip
+        sl = slip[inw(slip[:, 0])] if len(slip) else slip
         s["slip"] = float(sl[:, 1].mean()) if len(sl) else float("nan")
         rows.append(s)
 
     lines = ["| code | case | variant | seed | revolutions | window | N6 or N3 endExcess | A3 endExcess "
-             "| end share / middle share (N6 or N3) | dAngle A3 [deg] | bed angle [deg] | slip (wall layer) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| end share / middle share (N6 or N3) | dAngle A3 [deg] | bed angle [deg] | slip (wall layer) | N6/N3 endExcess settled (t = 0.5 s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for s in rows:
         big = [k for k in COUNTS[s["case"]] if k != "A3"][0]
-        lines.append("| %s | %s | %s | %s | %.1f | rev %.0f-%.0f (%d times) | %.3f ± %.3f | %.3f ± %.3f | %.3f / %.3f | %+.1f ± %.1f | %.1f | %.3f |" % (
-            s["code"], s["case"], s["variant"], s["seed"], s["revs"], a.from_rev, s["revs"], s["nTimes"],
+        lines.append("| %s | %s | %s | %s | %.1f | rev %.0f-%.0f (%d times) | %.3f ± %.3f | %.3f ± %.3f | %.3f / %.3f | %+.1f ± %.1f | %.1f | %.3f | %.3f |" % (
+            s["code"], s["case"], s["variant"], s["seed"], s["revs"], a.from_rev, min(s["revs"], a.to_rev), s["nTimes"],
             s["endExcess_" + big], s["se_endExcess_" + big], s["endExcess_A3"], s["se_endExcess_A3"],
             s["endShare_" + big], s["middleShare_" + big], s["dAngle_A3"], s["se_dAngle_A3"],
-            s["bedAngle"], s["slip"]))
+            s["bedAngle"], s["slip"], s["settledExcess"]))
     # seed statistics per code, case and variant
     lines += ["", "| code | case | variant | seeds | N6/N3 endExcess mean ± sd(seeds) | A3 endExcess | "
               "dAngle A3 [deg] | bed angle [deg] | slip |", "|---|---|---|---|---|---|---|---|---|"]

@@ -9,8 +9,8 @@
 #     revolutions after the 0.5 s settling (default 100); calling again with more
 #     revolutions continues the run from its last written time
 #   runLong.sh <case> <seed> [variant] [revolutions] pathlines
-#     after the run: a copy of its last time turns 5 s more, written every 0.05 s,
-#     for the pathlines of the developed bed (demPathlines, demGraphicProcess pathlines)
+#     after the run: the pathlines of the developed bed, from revolution 10 on
+#     (demPathlines, demGraphicProcess pathlines)
 # Runs go to $DEM_RUNS (default <project>/runs, git-ignored): <case>-<variant>-s<seed>/.
 # Particles are written every 0.25 s (the analysis of the developed state needs no more).
 set -euo pipefail
@@ -97,28 +97,35 @@ if [ "$step" = turn ]; then
         last=$(foamListTimes -latestTime 2>/dev/null | tail -1)
     fi
     solver=$(foamDictionary -entry application -value system/controlDict)
+    if [ -n "$last" ] && python3 -c "import sys; sys.exit(0 if float('$last') >= float('$tEnd') - 1e-9 else 1)"; then
+        echo "$tag is at t = $last already"
+    else
     echo "Running $solver from t = ${last:-0} to $tEnd (log.$solver.$tEnd)"
     nice -n 19 "$solver" > "log.$solver.$tEnd" 2>&1 || { tail -25 "log.$solver.$tEnd"; exit 1; }
+    fi
     analyse "$tag"
     echo "Done $tag to t = $tEnd: $dir"
 elif [ "$step" = pathlines ]; then
-    last=$(foamListTimes -latestTime | tail -1)
-    pdir="$top/$caseName-pathlines"
-    rm -rf "$pdir"; mkdir -p "$pdir"
-    cp -r constant system "$last" "$pdir/"
-    cp -r ../common "$top/common-pathlines"
-    cd "$pdir"
-    sed -i "s#../../common/#../../common-pathlines/#" constant/demCloudProperties system/controlDict
-    sed -i "/^endTime/d; /^writeInterval/d" ../common-pathlines/controlDict.common
-    tP=$(python3 -c "print($last + 5)")
-    printf 'endTime         %s;\nwriteInterval   0.05;\n' "$tP" >> ../common-pathlines/controlDict.common
-    runApp "$(foamDictionary -entry application -value system/controlDict)"
+    # The time- and cell-averaged velocities need many snapshots, not close ones: the
+    # 0.25 s writes of revolution 10 to the end (80+ times) are as many as the tutorial's
+    # 0.05 s writes of 2-11.25 s
+    tFrom=$(python3 -c "print(round(0.5 + 10/0.93, 2))")
     cp "$tut/common/demPathlinesDict" system/
-    runApp demPathlines -time "$last:"
-    nice -n 19 demGraphicProcess pathlines --case . --title "$tag, t = $last-$tP s" > log.demPathlinesPlot 2>&1 \
-        || tail -5 log.demPathlinesPlot
+    runApp demPathlines -time "$tFrom:"
+    # the case description a graphics run writes (the drum's outline and the species)
+    mkdir -p postProcessing/demGraphics/frames
+    python3 - "$tag" <<'PY' > postProcessing/demGraphics/frames/demGraphics.json
+import json, sys
+print(json.dumps({"format": "demGraphics 1", "case": sys.argv[1], "cloud": "demCloud", "nRanks": 1,
+    "timeStep": 1e-5, "interval": 25000, "timeInterval": 0, "axis": "z", "outline": "cylinder",
+    "sliceNormal": [1, 0, 0], "boundsMin": [-0.025, -0.025, 0], "boundsMax": [0.025, 0.025, 0.09],
+    "species": [{"name": "N3", "diameter": 0.0033}, {"name": "N6", "diameter": 0.0064},
+                {"name": "A3", "diameter": 0.0033}]}, indent=2))
+PY
+    nice -n 19 demGraphicProcess pathlines --case . --title "$tag, t = $tFrom-$(foamListTimes -latestTime | tail -1) s" \
+        > log.demPathlinesPlot 2>&1 || tail -5 log.demPathlinesPlot
     grep "lines;" log.demPathlinesPlot || true
-    echo "Pathlines of $tag: $pdir/postProcessing/demPathlines"
+    echo "Pathlines of $tag: $dir/postProcessing/demPathlines"
 else
     echo "unknown step $step (turn or pathlines)" >&2; exit 1
 fi

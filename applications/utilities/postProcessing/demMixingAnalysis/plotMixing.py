@@ -144,6 +144,8 @@ def plot_surface(surf, out, times, title):
 def plot_end_zones(ez, out, title):
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(6, 6), sharex=True)
     for i, s in enumerate(species_of(ez, "endShare_")):
+        if not np.any(np.isfinite(ez["endExcess_" + s])):
+            continue        # a declared species with no particles
         c = f"C{i}"
         a1.plot(ez["time"], ez["endShare_" + s], "-", color=c, lw=1, label=s + " in the end zones")
         a1.plot(ez["time"], ez["middleShare_" + s], "--", color=c, lw=1, label=s + " in the middle")
@@ -166,6 +168,8 @@ def plot_cross_section(cs, dist, out, title):
     total = counts.sum(axis=0)
     used = total > 0.002 * total.sum()
     for i, s in enumerate(sp):
+        if counts[i].sum() == 0:
+            continue        # a declared species with no particles
         share = np.where(total > 0, counts[i] / np.maximum(total, 1), np.nan)
         a1.plot(angles[used], share[used], "o-", ms=3, label=s)
     a1.set_xlabel("angle from the bottom [deg] (> 0: toward the rising wall)")
@@ -173,7 +177,8 @@ def plot_cross_section(cs, dist, out, title):
     a1.set_title(title + "species share across the bed")
     a1.legend(fontsize=8)
     for s in species_of(cs, "dAngle_"):
-        a2.plot(cs["time"], cs["dAngle_" + s], "-", lw=1, label=s)
+        if np.any(np.isfinite(cs["dAngle_" + s])):
+            a2.plot(cs["time"], cs["dAngle_" + s], "-", lw=1, label=s)
     a2.axhline(0, color="grey", lw=0.8)
     a2.set_xlabel("time [s]")
     a2.set_ylabel("mean angle offset [deg]")
