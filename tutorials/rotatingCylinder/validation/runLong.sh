@@ -9,8 +9,8 @@
 #     revolutions after the 0.5 s settling (default 100); calling again with more
 #     revolutions continues the run from its last written time
 #   runLong.sh <case> <seed> [variant] [revolutions] pathlines
-#     after the run: the pathlines of the developed bed, from revolution 10 on
-#     (demPathlines, demGraphicProcess pathlines)
+#     after the run: the pathlines of the developed bed, from revolution 10 on (or from
+#     half-way in a shorter run; demPathlines, demGraphicProcess pathlines)
 # Runs go to $DEM_RUNS (default <project>/runs, git-ignored): <case>-<variant>-s<seed>/.
 # Particles are written every 0.25 s (the analysis of the developed state needs no more).
 set -euo pipefail
@@ -107,9 +107,10 @@ if [ "$step" = turn ]; then
     echo "Done $tag to t = $tEnd: $dir"
 elif [ "$step" = pathlines ]; then
     # The time- and cell-averaged velocities need many snapshots, not close ones: the
-    # 0.25 s writes of revolution 10 to the end (80+ times) are as many as the tutorial's
+    # 0.25 s writes of revolution 10 to 30 (88 times) are as many as the tutorial's
     # 0.05 s writes of 2-11.25 s
-    tFrom=$(python3 -c "print(round(0.5 + 10/0.93, 2))")
+    # from revolution 10, or from half-way in a shorter run
+    tFrom=$(python3 -c "print(round(0.5 + min(10, $revs/2)/0.93, 2))")
     cp "$tut/common/demPathlinesDict" system/
     runApp demPathlines -time "$tFrom:"
     # the case description a graphics run writes (the drum's outline and the species)
