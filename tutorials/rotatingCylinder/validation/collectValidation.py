@@ -8,18 +8,20 @@ Reads every run under DIR (default <project>/runs):
              endZones.dat, crossSection.dat, mixing.dat; the clouds' x and U)
   LIGGGHTS:  liggghts-<case>-s<seed>/ (endZones.dat, crossSection.dat, post/dump.*)
 and averages each measure over the developed state, from revolution --from-rev
-to the end of the run (0.93 rev/s after 0.5 s settling):
+to --to-rev or the end of the run (0.93 rev/s after 0.5 s settling):
   endExcess_k   fraction of species k with its centre within 6.4 mm of an end plate,
                 over that of centres spread uniformly (1: no preference)
   endShare_k / middleShare_k   number share of k in the end zones and in the middle
   dAngle_k      mean angle of k about the axis minus that of all [deg], > 0: toward
                 the rising wall
   bedAngle      mean angle of all particles [deg]: how far the wall lifts the bed
+  dAxial_A3     (s_A3 - s_all)/L of mixing.dat (> 0: A3 toward z = L, the higher end
+                of the inclined drums)
   slip          mean azimuthal speed of the particles within one diameter of the
                 wall over the wall speed (1: carried with the wall, 0: the bed slides)
 Noise: the standard deviation of the run averages over the seeds of a case and
-variant ("sd(seeds)"), and within one run the standard error of 5-revolution blocks
-("se(blocks)").
+variant ("sd(seeds)"), and within one run the standard error of the block means
+("se(blocks)", blocks of 2 revolutions).
 """
 import argparse
 import glob
@@ -163,12 +165,19 @@ def main(argv):
         i0 = int(np.argmin(np.abs(t - T0)))
         big0 = [k for k in species if k != "A3"][0]
         s["settledExcess"] = float(ez["endExcess_" + big0][i0])
-        block = 5 / 0.93
+        block = 2 / 0.93
         for k in species:
             for key, tab in (("endExcess_", ez), ("endShare_", ez), ("middleShare_", ez), ("dAngle_", cs)):
                 v = tab[key + k][inw(tab["time"])]
                 s[key + k] = float(np.nanmean(v)) if len(v) else float("nan")
                 s["se_" + key + k] = block_se(tab["time"][inw(tab["time"])], v, block)
+        mixp = os.path.join(d, "mixing.dat")
+        if os.path.isfile(mixp):
+            mx = read_dat(mixp)
+            v = mx["dAxialCoM_A3"][inw(mx["time"])]
+            s["dAxial_A3"] = float(np.nanmean(v)) if len(v) else float("nan")
+        else:
+            s["dAxial_A3"] = float("nan")
         v = cs["_bedAngle"][inw(cs["time"])]
         s["bedAngle"] = float(np.mean(v)) if len(v) else float("nan")
         sl = slip[inw(slip[:, 0])] if len(slip) else slip
@@ -176,15 +185,15 @@ def main(argv):
         rows.append(s)
 
     lines = ["| code | case | variant | seed | revolutions | window | N6 or N3 endExcess | A3 endExcess "
-             "| end share / middle share (N6 or N3) | dAngle A3 [deg] | bed angle [deg] | slip (wall layer) | N6/N3 endExcess settled (t = 0.5 s) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| end share / middle share (N6 or N3) | dAngle A3 [deg] | bed angle [deg] | slip (wall layer) | N6/N3 endExcess settled (t = 0.5 s) | A3 axial offset (s_A3 - s_all)/L |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for s in rows:
         big = [k for k in COUNTS[s["case"]] if k != "A3"][0]
-        lines.append("| %s | %s | %s | %s | %.1f | rev %.0f-%.0f (%d times) | %.3f ± %.3f | %.3f ± %.3f | %.3f / %.3f | %+.1f ± %.1f | %.1f | %.3f | %.3f |" % (
+        lines.append("| %s | %s | %s | %s | %.1f | rev %.0f-%.0f (%d times) | %.3f ± %.3f | %.3f ± %.3f | %.3f / %.3f | %+.1f ± %.1f | %.1f | %.3f | %.3f | %+.3f |" % (
             s["code"], s["case"], s["variant"], s["seed"], s["revs"], a.from_rev, min(s["revs"], a.to_rev), s["nTimes"],
             s["endExcess_" + big], s["se_endExcess_" + big], s["endExcess_A3"], s["se_endExcess_A3"],
             s["endShare_" + big], s["middleShare_" + big], s["dAngle_A3"], s["se_dAngle_A3"],
-            s["bedAngle"], s["slip"], s["settledExcess"]))
+            s["bedAngle"], s["slip"], s["settledExcess"], s["dAxial_A3"]))
     # seed statistics per code, case and variant
     lines += ["", "| code | case | variant | seeds | N6/N3 endExcess mean ± sd(seeds) | A3 endExcess | "
               "dAngle A3 [deg] | bed angle [deg] | slip |", "|---|---|---|---|---|---|---|---|---|"]
