@@ -4,9 +4,10 @@
 #   H-N6A3, insertion seeds 2021 (30 revolutions), 2022 and 2023 (10 revolutions);
 #   LIGGGHTS 3.8 on the scene of seed 2021 (10 revolutions);
 #   the end plates' friction 0.1 instead of 0.4 (seed 2021, 10 revolutions);
-#   the pathlines of each run from revolution 10 (seed 2021) or 5, and the tables.
+#   H-N6A3 in air, one-way coupled (H-N6A3-air, seed 2021, 5 revolutions: ~5x the cost);
+#   I-N3A3, H-N3A3, I-N6A3 (seed 2021, 10 revolutions); seeds 2022, 2023 on to 20;
+#   the pathlines of each run from revolution 10, or from half-way, and the tables.
 #   runQueue.sh            (each step skips what is done)
-# The one-way air variant: runLong.sh H-N6A3-air 2021 base 10 (about 5x the DEM-only cost).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 runs=${DEM_RUNS:-$here/../../../runs}
@@ -16,9 +17,16 @@ runs=${DEM_RUNS:-$here/../../../runs}
 "$here/runLong.sh" H-N6A3 2022 base 10
 "$here/runLong.sh" H-N6A3 2023 base 10
 "$here/runLong.sh" H-N6A3 2021 wallMu0.1 10
-for r in "H-N6A3 2021 base 30" "H-N6A3 2022 base 10" "H-N6A3 2023 base 10" "H-N6A3 2021 wallMu0.1 10"; do
+"$here/runLong.sh" H-N6A3-air 2021 base 5
+for c in I-N3A3 H-N3A3 I-N6A3; do
+    "$here/runLong.sh" $c 2021 base 10
+done
+for r in "H-N6A3 2021 base 30" "H-N6A3 2022 base 10" "H-N6A3 2023 base 10" "H-N6A3 2021 wallMu0.1 10" \
+         "I-N3A3 2021 base 10" "H-N3A3 2021 base 10" "I-N6A3 2021 base 10"; do
     "$here/runLong.sh" $r pathlines
 done
+"$here/runLong.sh" H-N6A3 2022 base 20
+"$here/runLong.sh" H-N6A3 2023 base 20
 for w in "5 10" "10 30"; do
     set -- $w
     /usr/bin/python3 "$here/collectValidation.py" --runs "$runs" --from-rev "$1" --to-rev "$2" \
