@@ -162,6 +162,8 @@ def main(argv):
         sel = inw(t)
         s = {"case": case, "variant": variant, "seed": seed, "code": code,
              "tEnd": float(t[-1]), "revs": (float(t[-1]) - T0) * 0.93, "nTimes": int(sel.sum())}
+        if a.to_rev < 1e8 and s["revs"] < a.to_rev - 0.5:
+            continue        # the run does not cover the window
         i0 = int(np.argmin(np.abs(t - T0)))
         big0 = [k for k in species if k != "A3"][0]
         s["settledExcess"] = float(ez["endExcess_" + big0][i0])
