@@ -39,15 +39,6 @@ SPECIES = {1: ("N6", 6.4e-3, 1140.0, 0.78), 2: ("A3", 3.3e-3, 3600.0, 0.82)}
 E_WALL = 0.8
 
 
-def read_field(path):
-    txt = open(path).read()
-    body = txt[txt.index("(", txt.index("}")) + 1:]
-    if body.lstrip().startswith("("):
-        vals = re.findall(r"\(([^()]*)\)", body)
-        return [tuple(map(float, v.split())) for v in vals]
-    return [float(v) for v in body.split(")")[0].split()]
-
-
 def read_field_counted(path):
     """OpenFOAM ascii list: '<N>\n(\n...\n)' after the header."""
     txt = open(path).read()
