@@ -50,6 +50,9 @@ def read_dat(path):
 
 def of_list(path):
     txt = open(path).read()
+    u = re.search(r"\n(\d+)\s*\{([^}]*)\}", txt)
+    if u:       # a uniform list, N{value}
+        return np.full(int(u.group(1)), float(u.group(2)))
     m = re.search(r"\n(\d+)\s*\n\(", txt)
     n = int(m.group(1))
     body = txt[m.end():]
