@@ -114,6 +114,22 @@ struct bedSettings
 };
 
 
+struct endZoneSettings
+{
+    bool enabled = false;
+    scalar width = 0;
+};
+
+
+struct crossSectionSettings
+{
+    bool enabled = false;
+    vector up = vector(0, 1, 0);
+    vector rising = vector(1, 0, 0);
+    label nSectors = 36;
+};
+
+
 struct settings
 {
     word cloudName;
@@ -122,7 +138,35 @@ struct settings
     label nRadialBins = 1;
     samplingCells sampling;
     bedSettings bed;
+    endZoneSettings endZones;
+    crossSectionSettings crossSection;
 };
+
+
+//- 'up' of a sub-dictionary, or -g of constant/g
+vector upDirection(const dictionary& d, const fvMesh& mesh)
+{
+    if (d.found("up")) return nonZeroVector(d, "up");
+    IOobject gIO
+    (
+        "g", mesh.time().constant(), mesh,
+        IOobject::MUST_READ, IOobject::NO_WRITE
+    );
+    if (!gIO.typeHeaderOk<uniformDimensionedVectorField>(true))
+    {
+        FatalIOErrorInFunction(d)
+            << "No 'up' direction given and no constant/g to take it "
+            << "from" << exit(FatalIOError);
+    }
+    const uniformDimensionedVectorField g(gIO);
+    if (mag(g.value()) < VSMALL)
+    {
+        FatalIOErrorInFunction(d)
+            << "constant/g is zero: give the 'up' direction"
+            << exit(FatalIOError);
+    }
+    return -g.value();
+}
 
 
 settings readSettings
@@ -200,32 +244,7 @@ settings readSettings
     {
         const dictionary& bd = *bdPtr;
         s.bed.enabled = bd.getOrDefault<bool>("enabled", true);
-        if (bd.found("up"))
-        {
-            s.bed.up = nonZeroVector(bd, "up");
-        }
-        else
-        {
-            IOobject gIO
-            (
-                "g", mesh.time().constant(), mesh,
-                IOobject::MUST_READ, IOobject::NO_WRITE
-            );
-            if (!gIO.typeHeaderOk<uniformDimensionedVectorField>(true))
-            {
-                FatalIOErrorInFunction(bd)
-                    << "No 'up' direction given and no constant/g to take it "
-                    << "from" << exit(FatalIOError);
-            }
-            const uniformDimensionedVectorField g(gIO);
-            if (mag(g.value()) < VSMALL)
-            {
-                FatalIOErrorInFunction(bd)
-                    << "constant/g is zero: give the 'up' direction"
-                    << exit(FatalIOError);
-            }
-            s.bed.up = -g.value();
-        }
+        s.bed.up = upDirection(bd, mesh);
         s.bed.up /= mag(s.bed.up);
         s.bed.topPercentile = percentEntry(bd, "topLayerPercentile", 80);
         const word surf = bd.getOrDefault<word>("surface", "max");
@@ -253,6 +272,53 @@ settings readSettings
         else
         {
             s.bed.largeSpecies = findMax(speciesDiameter);
+        }
+    }
+
+    const dictionary* ezPtr = dict.findDict("endZones");
+    if (ezPtr)
+    {
+        s.endZones.enabled = true;
+        s.endZones.width = ezPtr->get<scalar>("width");
+        if (!(s.endZones.width > 0 && s.endZones.width <= s.frame.length/2))
+        {
+            FatalIOErrorInFunction(*ezPtr)
+                << "'width' must be in (0, L/2] = (0, " << s.frame.length/2
+                << "] m (axis/length L), got " << s.endZones.width
+                << exit(FatalIOError);
+        }
+    }
+
+    const dictionary* csPtr = dict.findDict("crossSection");
+    if (csPtr)
+    {
+        const dictionary& cd = *csPtr;
+        crossSectionSettings& c = s.crossSection;
+        c.enabled = true;
+        c.up = upDirection(cd, mesh);
+        c.rising = nonZeroVector(cd, "rising");
+        const vector& a = s.frame.axis;
+        const vector upN = c.up - (c.up & a)*a;
+        if (mag(upN) < 1e-6*mag(c.up))
+        {
+            FatalIOErrorInFunction(cd)
+                << "'up' " << c.up << " is along the axis " << a
+                << ": the cross-section has no bottom" << exit(FatalIOError);
+        }
+        const vector riseN = c.rising - (c.rising & a)*a - (c.rising & upN)*upN/magSqr(upN);
+        if (mag(riseN) < 1e-3*mag(c.rising))
+        {
+            FatalIOErrorInFunction(cd)
+                << "'rising' " << c.rising << " must have a part normal to "
+                << "the axis " << a << " and to 'up' " << c.up
+                << exit(FatalIOError);
+        }
+        c.nSectors = cd.getOrDefault<label>("nSectors", 36);
+        if (c.nSectors < 2)
+        {
+            FatalIOErrorInFunction(cd)
+                << "'nSectors' must be an integer >= 2, got " << c.nSectors
+                << exit(FatalIOError);
         }
     }
     return s;
@@ -298,6 +364,8 @@ struct Foam::demMixingAnalyser::state
     settings set;
     fileName outDir;
     std::unique_ptr<OFstream> mixingOs, comOs, axialOs, radialOs, bedOs, surfOs;
+    std::unique_ptr<OFstream> endOs, csOs, csDistOs, formOs;
+    scalarList diam;
 };
 
 
@@ -379,6 +447,50 @@ Foam::demMixingAnalyser::demMixingAnalyser
         );
     }
 
+    std::unique_ptr<OFstream> endOs, csOs, csDistOs, formOs;
+    if (set.endZones.enabled)
+    {
+        endOs = openTable
+        (
+            outDir, "endZones.dat",
+            "time nEnd nMiddle" + perSpecies("endShare_", names)
+          + perSpecies("middleShare_", names) + perSpecies("endFraction_", names)
+          + perSpecies("endExcess_", names)
+          + "   (end zones: centres within width of s = 0 or L; share: of the "
+            "particles in the zones; fraction: of the species' particles; "
+            "excess: fraction over its value for centres uniform in [d/2, L - d/2])"
+        );
+    }
+    if (set.crossSection.enabled)
+    {
+        csOs = openTable
+        (
+            outDir, "crossSection.dat",
+            "time" + perSpecies("meanAngle_", names) + perSpecies("dAngle_", names)
+          + "   (angle about the axis in degrees, 0 at the bottom, > 0 toward "
+            "the rising wall; dAngle = mean of k - mean of all)"
+        );
+        csDistOs = openTable
+        (
+            outDir, "crossSectionDistribution.dat",
+            "time angle" + perSpecies("n_", names)
+          + "   (counts per angle sector, angle = sector centre in degrees)"
+        );
+    }
+    if (set.bed.enabled)
+    {
+        string modes;
+        for (label m = 1; m <= nA/2; ++m) modes += " a_" + Foam::name(m);
+        formOs = openTable
+        (
+            outDir, "bedform.dat",
+            "time meanSurface rmsSurface halfRange dominantMode dominantAmplitude"
+            " dominantWavelength" + modes
+          + "   (surface of bedSurface.dat about its mean; a_m: amplitude of "
+            "mode m, wavelength L/m, profile periodic over L; nan with an empty bin)"
+        );
+    }
+
     Info<< "demMixingAnalysis of cloud " << set.cloudName << ": "
         << nSp << " species " << names << ", " << nA << " axial and " << nR
         << " radial bins, " << nCells << " sampling cells" << nl << endl;
@@ -392,6 +504,11 @@ Foam::demMixingAnalyser::demMixingAnalyser
     st->radialOs = std::move(radialOs);
     st->bedOs = std::move(bedOs);
     st->surfOs = std::move(surfOs);
+    st->endOs = std::move(endOs);
+    st->csOs = std::move(csOs);
+    st->csDistOs = std::move(csDistOs);
+    st->formOs = std::move(formOs);
+    st->diam = diam;
     s_.reset(st);
 }
 
@@ -501,6 +618,11 @@ void Foam::demMixingAnalyser::analyse()
     std::unique_ptr<OFstream>& radialOs = s_->radialOs;
     std::unique_ptr<OFstream>& bedOs = s_->bedOs;
     std::unique_ptr<OFstream>& surfOs = s_->surfOs;
+    std::unique_ptr<OFstream>& endOs = s_->endOs;
+    std::unique_ptr<OFstream>& csOs = s_->csOs;
+    std::unique_ptr<OFstream>& csDistOs = s_->csDistOs;
+    std::unique_ptr<OFstream>& formOs = s_->formOs;
+    const scalarList& diam = s_->diam;
     const scalar NaN = std::numeric_limits<scalar>::quiet_NaN();
 
     demParticleColumns p = readDemCloud(mesh, set.cloudName);
@@ -525,6 +647,9 @@ void Foam::demMixingAnalyser::analyse()
     vectorField sumX(nSp, Zero);
     label nOutside = 0;
     label nBadSpecies = 0;
+    scalarField nEnd(nSp, 0), sumAngle(nSp, 0);
+    const label nSec = set.crossSection.nSectors;
+    scalarField secN(set.crossSection.enabled ? nSec*nSp : 0, 0);
 
     for (label i = 0; i < p.size(); ++i)
     {
@@ -549,6 +674,24 @@ void Foam::demMixingAnalyser::analyse()
         if (rb >= 0) radialN[rb*nSp + k] += 1;
         const label c = set.sampling.cell(f, x);
         if (c >= 0) cellN[c*nSp + k] += 1;
+        if (set.endZones.enabled && inEndZone(s, set.endZones.width, f.length))
+        {
+            nEnd[k] += 1;
+        }
+        if (set.crossSection.enabled)
+        {
+            const scalar psi = bedAngle
+            (
+                f, x, set.crossSection.up, set.crossSection.rising
+            );
+            sumAngle[k] += psi;
+            const label b = binIndex
+            (
+                psi, -constant::mathematical::pi,
+                constant::mathematical::pi, nSec
+            );
+            if (b >= 0) secN[b*nSp + k] += 1;
+        }
     }
     reduce(nBadSpecies, sumOp<label>());
     if (nBadSpecies)
@@ -567,6 +710,9 @@ void Foam::demMixingAnalyser::analyse()
     reduce(sumS, sumOp<scalarField>());
     reduce(sumR, sumOp<scalarField>());
     reduce(sumX, sumOp<vectorField>());
+    reduce(nEnd, sumOp<scalarField>());
+    reduce(sumAngle, sumOp<scalarField>());
+    reduce(secN, sumOp<scalarField>());
 
     const scalar sAll = sum(sumS)/sum(n);
     if (mixingOs)
@@ -615,6 +761,50 @@ void Foam::demMixingAnalyser::analyse()
             *radialOs << nl;
         }
         radialOs->flush();
+    }
+
+    if (endOs)
+    {
+        OFstream& os = *endOs;
+        const scalar nE = sum(nEnd);
+        const scalar nM = sum(n) - nE;
+        os << runTime.timeName() << ' ' << nE << ' ' << nM;
+        for (label k = 0; k < nSp; ++k) os << ' ' << (nE > 0 ? nEnd[k]/nE : NaN);
+        for (label k = 0; k < nSp; ++k)
+        {
+            os << ' ' << (nM > 0 ? (n[k] - nEnd[k])/nM : NaN);
+        }
+        for (label k = 0; k < nSp; ++k) os << ' ' << (n[k] > 0 ? nEnd[k]/n[k] : NaN);
+        for (label k = 0; k < nSp; ++k)
+        {
+            const scalar fU =
+                uniformEndFraction(set.endZones.width, diam[k], f.length);
+            os << ' ' << (n[k] > 0 && fU > 0 ? nEnd[k]/n[k]/fU : NaN);
+        }
+        os << endl;
+    }
+    if (csOs)
+    {
+        const scalar deg = 180/constant::mathematical::pi;
+        const scalar meanAll = sum(sumAngle)/sum(n);
+        OFstream& os = *csOs;
+        os << runTime.timeName();
+        for (label k = 0; k < nSp; ++k)
+        {
+            os << ' ' << (n[k] > 0 ? deg*sumAngle[k]/n[k] : NaN);
+        }
+        for (label k = 0; k < nSp; ++k)
+        {
+            os << ' ' << (n[k] > 0 ? deg*(sumAngle[k]/n[k] - meanAll) : NaN);
+        }
+        os << endl;
+        for (label b = 0; b < nSec; ++b)
+        {
+            *csDistOs << runTime.timeName() << ' ' << -180 + (b + 0.5)*360.0/nSec;
+            for (label k = 0; k < nSp; ++k) *csDistOs << ' ' << secN[b*nSp + k];
+            *csDistOs << nl;
+        }
+        csDistOs->flush();
     }
 
     if (!set.bed.enabled) return;
@@ -720,6 +910,29 @@ void Foam::demMixingAnalyser::analyse()
                 << ' ' << surf[a] << ' ' << binN[a] << nl;
         }
         surfOs->flush();
+
+        // Bedform: the surface profile about its mean and its spectrum
+        OFstream& fs = *formOs;
+        fs << runTime.timeName();
+        bool complete = true;
+        for (const scalar x : surf) complete = complete && !std::isnan(x);
+        const label nModes = nA/2;
+        if (!complete || nModes < 1)
+        {
+            for (label i = 0; i < 6 + nModes; ++i) fs << ' ' << NaN;
+        }
+        else
+        {
+            const scalar mean = average(surf);
+            const scalarField a = profileSpectrum(surf);
+            label mDom = 1;
+            for (label m = 1; m <= nModes; ++m) if (a[m] > a[mDom]) mDom = m;
+            fs  << ' ' << mean << ' ' << std::sqrt(average(sqr(surf - mean)))
+                << ' ' << 0.5*(max(surf) - min(surf)) << ' ' << mDom << ' '
+                << a[mDom] << ' ' << f.length/mDom;
+            for (label m = 1; m <= nModes; ++m) fs << ' ' << a[m];
+        }
+        fs << endl;
     }
 }
 

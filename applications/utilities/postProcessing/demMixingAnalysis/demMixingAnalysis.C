@@ -39,6 +39,10 @@ Description
         bed/surface      | max or percentile (per axial bin)  | no  | max
         bed/surfacePercentile | percentile for surface percentile | no | 95
         bed/largeSpecies | species whose top-layer share is reported | no | largest diameter present
+        endZones/width   | zone at each end, centres within it [m], (0, L/2] | no |
+        crossSection/up  | upward direction                   | no  | -g (constant/g)
+        crossSection/rising | side of the rising wall (normal to axis and up) | crossSection |
+        crossSection/nSectors | angle bins over (-180, 180] deg | no | 36
     \endtable
 
     Only the species with particles at one of the selected times get
@@ -46,7 +50,9 @@ Description
 
     Output, in postProcessing/demMixingAnalysis/ (one row per time, or per
     time and bin): mixing.dat, centreOfMass.dat, axialDistribution.dat,
-    radialDistribution.dat and, with 'bed', bed.dat and bedSurface.dat.
+    radialDistribution.dat; with 'endZones' endZones.dat; with
+    'crossSection' crossSection.dat and crossSectionDistribution.dat; with
+    'bed' bed.dat, bedSurface.dat and bedform.dat.
     plotMixing.py turns them into PNG plots.
 
     The analysis itself is demMixingAnalyser (src/demCloud/analysis), shared
