@@ -239,42 +239,6 @@ settings readSettings
             << s.sampling.minPerSample << exit(FatalIOError);
     }
 
-    const dictionary* bdPtr = dict.findDict("bed");
-    if (bdPtr)
-    {
-        const dictionary& bd = *bdPtr;
-        s.bed.enabled = bd.getOrDefault<bool>("enabled", true);
-        s.bed.up = upDirection(bd, mesh);
-        s.bed.up /= mag(s.bed.up);
-        s.bed.topPercentile = percentEntry(bd, "topLayerPercentile", 80);
-        const word surf = bd.getOrDefault<word>("surface", "max");
-        if (surf != "max" && surf != "percentile")
-        {
-            FatalIOErrorInFunction(bd)
-                << "Unknown 'surface' " << surf << "; valid: max percentile"
-                << exit(FatalIOError);
-        }
-        s.bed.surfaceMax = (surf == "max");
-        s.bed.surfacePercentile = percentEntry(bd, "surfacePercentile", 95);
-        if (bd.found("largeSpecies"))
-        {
-            const word name = bd.get<word>("largeSpecies");
-            s.bed.largeSpecies = speciesNames.find(name);
-            if (s.bed.largeSpecies < 0)
-            {
-                FatalIOErrorInFunction(bd)
-                    << "'largeSpecies' " << name << " is not a species of "
-                    << "constant/demCloudProperties present in the cloud; "
-                    << "species present: " << speciesNames
-                    << exit(FatalIOError);
-            }
-        }
-        else
-        {
-            s.bed.largeSpecies = findMax(speciesDiameter);
-        }
-    }
-
     const dictionary* ezPtr = dict.findDict("endZones");
     if (ezPtr)
     {
@@ -321,6 +285,43 @@ settings readSettings
                 << exit(FatalIOError);
         }
     }
+
+    const dictionary* bdPtr = dict.findDict("bed");
+    if (bdPtr)
+    {
+        const dictionary& bd = *bdPtr;
+        s.bed.enabled = bd.getOrDefault<bool>("enabled", true);
+        s.bed.up = upDirection(bd, mesh);
+        s.bed.up /= mag(s.bed.up);
+        s.bed.topPercentile = percentEntry(bd, "topLayerPercentile", 80);
+        const word surf = bd.getOrDefault<word>("surface", "max");
+        if (surf != "max" && surf != "percentile")
+        {
+            FatalIOErrorInFunction(bd)
+                << "Unknown 'surface' " << surf << "; valid: max percentile"
+                << exit(FatalIOError);
+        }
+        s.bed.surfaceMax = (surf == "max");
+        s.bed.surfacePercentile = percentEntry(bd, "surfacePercentile", 95);
+        if (bd.found("largeSpecies"))
+        {
+            const word name = bd.get<word>("largeSpecies");
+            s.bed.largeSpecies = speciesNames.find(name);
+            if (s.bed.largeSpecies < 0)
+            {
+                FatalIOErrorInFunction(bd)
+                    << "'largeSpecies' " << name << " is not a species of "
+                    << "constant/demCloudProperties present in the cloud; "
+                    << "species present: " << speciesNames
+                    << exit(FatalIOError);
+            }
+        }
+        else
+        {
+            s.bed.largeSpecies = findMax(speciesDiameter);
+        }
+    }
+
     return s;
 }
 
@@ -497,7 +498,8 @@ Foam::demMixingAnalyser::demMixingAnalyser
 
     (void)runTime;
     state* st = new state{mesh, column, names, nSp, set, outDir, nullptr, nullptr,
-                          nullptr, nullptr, nullptr, nullptr};
+                          nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
+                          nullptr, nullptr, scalarList()};
     st->mixingOs = std::move(mixingOs);
     st->comOs = std::move(comOs);
     st->axialOs = std::move(axialOs);
