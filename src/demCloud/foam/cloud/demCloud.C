@@ -4,6 +4,8 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"
+#include "cloud.H"
+#include "OSspecific.H"
 #include "demSpeciesDict.H"
 #include "demWallPatches.H"
 #include "uniformDimensionedFields.H"
@@ -170,6 +172,27 @@ Foam::dem::demSettings Foam::demCloud::readSettings() const
 
 void Foam::demCloud::readParticles()
 {
+    // A start time without the cloud (a write cut short, a wrong startTime)
+    // would otherwise run on with no particles at all
+    const fileName dir = mesh_.time().timePath()/cloud::prefix/cloudName_;
+    if
+    (
+        !returnReduce
+        (
+            isFile(dir/"coordinates") || isFile(dir/"positions"), orOp<bool>()
+        )
+    )
+    {
+        FatalErrorInFunction
+            << "No particles of cloud " << cloudName_ << " at the start time "
+            << mesh_.time().timeName() << ": "
+            << (Pstream::parRun() ? "processor*/" : "")
+            << mesh_.time().timeName()/cloud::prefix/cloudName_
+            << "/coordinates (or positions) is missing. Insert them (demInsertParticles) or start"
+            << " from a time that has them (system/controlDict startFrom,"
+            << " startTime; a write cut short leaves a time folder without them:"
+            << " remove it)" << exit(FatalError);
+    }
     const demParticleColumns p = readDemCloud(mesh_, cloudName_);
     restartForces_ = returnReduce(p.force.size() == p.size() && p.size() > 0, orOp<bool>());
     for (label i = 0; i < p.size(); ++i)

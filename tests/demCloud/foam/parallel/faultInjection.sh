@@ -8,6 +8,7 @@
 #   leaveMesh           a particle is moved out of every processor's cells
 #                                                              -> "away from any processor patch"
 #   (no fault)          decomposePar's addressing file removed -> "faceProcAddressing"
+#   (no fault)          the start time without the cloud       -> "No particles of cloud"
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 DEM_TEST_TOP=$(cd "$here/../../../.." && pwd)
@@ -29,6 +30,7 @@ expectFatal()   # <name> <message regex> [env assignment]
     cp -r "$work/base" "$c"
     shift 2
     [ "$name" = missingAddressing ] && rm -f "$c"/processor0/constant/polyMesh/faceProcAddressing*
+    [ "$name" = missingCloud ] && rm -rf "$c"/processor*/0/lagrangian
     local rc=0
     ( cd "$c" && env "$@" mpirun -np 2 --oversubscribe demParticleFoam -parallel > log.run 2>&1 ) || rc=$?
     if [ "$rc" -eq 0 ]; then
@@ -43,5 +45,6 @@ expectFatal dropEmigrant "DEM particles left their processors at step [0-9]+ but
 expectFatal duplicateImmigrant "DEM particles lost or duplicated at step [0-9]+" DEM_TEST_FAULT=duplicateImmigrant
 expectFatal leaveMesh "left the mesh of processor [0-9]+ away from any processor patch" DEM_TEST_FAULT=leaveMesh
 expectFatal missingAddressing "faceProcAddressing" DEM_TEST_FAULT=
+expectFatal missingCloud "No particles of cloud demCloud at the start time 0" DEM_TEST_FAULT=
 expectFatal unknownFault "DEM_TEST_FAULT = nonsense" DEM_TEST_FAULT=nonsense
 [ "$fail" = 0 ] && echo PASS || { echo FAIL; exit 1; }
