@@ -175,8 +175,13 @@ private:
 
     void rebuild();
     void computeForces(double dtHist);
-    template<class Model, class Roll, bool Gather> void pairForces(double dtHist);
-    template<class Model, class Roll> void wallForces(double dtHist);
+    //- Pair contacts (demSystemPairForces.C): dispatch on the model once,
+    //  then the loop over the pair list
+    void pairForces(double dtHist);
+    template<class Model, class Roll, bool Gather> void pairLoop(double dtHist);
+    //- Wall contacts (demSystemWallForces.C)
+    void wallForces(double dtHist);
+    template<class Model, class Roll> void wallLoop(double dtHist);
     bool recorded(particleId a, particleId b) const;
     void buildWallCandidates();
     void checkInitialOverlaps() const;

@@ -1,0 +1,193 @@
+/*---------------------------------------------------------------------------*\
+    demFoam: CFD-DEM for OpenFOAM v1912
+    License: GPL-3.0-or-later
+-------------------------------------------------------------------------------
+Description
+    demSystem: particle-particle contact forces (the pair list loop) and the
+    deterministic gather of each particle's pair forces in partner-id order
+\*---------------------------------------------------------------------------*/
+#include "demSystem.H"
+#include "demErrors.H"
+
+#include <algorithm>
+#include <cmath>
+
+// * * * * * * * * * * * * * * * * Forces  * * * * * * * * * * * * * * * * //
+
+bool Foam::dem::demSystem::recorded(particleId a, particleId b) const
+{
+    if (recordOnly_.empty()) return true;
+    return std::binary_search(recordOnly_.begin(), recordOnly_.end(), a)
+        || std::binary_search(recordOnly_.begin(), recordOnly_.end(), b);
+}
+
+void Foam::dem::demSystem::setContactRecording(bool on, std::vector<particleId> only)
+{
+    recordContacts_ = on;
+    std::sort(only.begin(), only.end());
+    recordOnly_ = std::move(only);
+    records_.clear();
+}
+
+template<class Model, class Roll, bool Gather>
+void Foam::dem::demSystem::pairLoop(double dtHist)
+{
+    demParticles& P = particles_;
+    const vec3* __restrict x = P.x.data();
+    const vec3* __restrict v = P.v.data();
+    const vec3* __restrict w = P.omega.data();
+    const vec3* __restrict ve = vEnd_.data();
+    const vec3* __restrict we = wEnd_.data();
+    const double* __restrict r = P.radius.data();
+    const double* __restrict m = P.mass.data();
+    const int* __restrict sp = P.species.data();
+    vec3* __restrict f = P.f.data();
+    vec3* __restrict t = P.torque.data();
+    const std::vector<pairParams>& table = table_.pairs();
+    const std::size_t nS = std::size_t(table_.nSpecies());
+    const bool periodic = settings_.periodic.any();
+    const vec3 L = settings_.periodic.length();
+
+    vec3* __restrict hist = pairHist_.data();
+    vec3* __restrict rollHist = Roll::hasHistory ? pairRoll_.data() : nullptr;
+    const double* __restrict inertia = P.inertia.data();
+    const unsigned char* __restrict ghost = P.ghost.data();
+    contactF_.clear();
+    contactG_.clear();
+    contactM_.clear();
+    std::size_t nc = 0;
+    const std::size_t np = pairs_.size();
+    for (std::size_t k = 0; k < np; ++k)
+    {
+        demPairSlot& s = pairs_[k];
+        const std::uint32_t a = s.a, b = s.b;
+        vec3 d = x[a] - x[b];
+        if (periodic)
+        {
+            d -= vec3(s.shift[0]*L[0], s.shift[1]*L[1], s.shift[2]*L[2]);
+        }
+        const double R = r[a] + r[b];
+        const double d2 = d.squaredNorm();
+        if (!std::isless(d2, R*R))
+        {
+            if (s.hasHist) s.hasHist = 0;   // contact open: spring removed
+            continue;
+        }
+        const double dist = std::sqrt(d2);
+        const vec3 n = dist > 0 ? vec3(d/dist) : vec3::UnitX();
+        const double delta = R - dist;
+        const vec3 vrel = v[a] - v[b] - (r[a]*w[a] + r[b]*w[b]).cross(n);
+        const vec3 vd = ve[a] - ve[b] - (r[a]*we[a] + r[b]*we[b]).cross(n);
+        const pairParams& pp = table[std::size_t(sp[a])*nS + std::size_t(sp[b])];
+        const double mEff = m[a]*m[b]/(m[a] + m[b]);
+        const double rEff = r[a]*r[b]/R;
+        vec3 h = s.hasHist ? hist[k] : vec3::Zero();
+        const contactForce c = Model::evaluate(pp, delta, n, vrel, vd, mEff, rEff, dtHist, h);
+        const vec3& F = c.F;
+        hist[k] = h;
+        vec3 M = vec3::Zero();
+        if (Roll::active)
+        {
+            // rolling part of the relative spin (torsion about n excluded)
+            const vec3 wr0 = w[a] - w[b];
+            const vec3 wrd0 = we[a] - we[b];
+            const vec3 wr = wr0 - wr0.dot(n)*n;
+            const vec3 wrd = wrd0 - wrd0.dot(n)*n;
+            const double Ia = inertia[a], Ib = inertia[b];
+            const double Ja = Ia + m[a]*r[a]*r[a], Jb = Ib + m[b]*r[b]*r[b];
+            const rollingInertia I{Ia*Ib/(Ia + Ib), Ja*Jb/(Ja + Jb)};
+            vec3 rh = vec3::Zero();
+            if (Roll::hasHistory && s.hasHist) rh = rollHist[k];
+            M = Roll::torque(pp, n, wr, wrd, std::max(c.Fn, 0.0), c.kn, rEff, I, dtHist, rh);
+            if (Roll::hasHistory) rollHist[k] = rh;
+        }
+        s.hasHist = 1;
+        if (recordContacts_ && !ghost[a] && (!ghost[b] || P.id[a] < P.id[b])
+         && recorded(P.id[a], P.id[b]))
+        {
+            contactRecord rec;
+            rec.a = P.id[a];
+            rec.b = P.id[b];
+            rec.overlap = delta;
+            rec.normal = n;
+            rec.point = x[a] - (r[a] - 0.5*delta)*n;
+            rec.Fn = c.Fn;
+            rec.Ft = c.Ft;
+            rec.rollingTorque = M;
+            rec.slip = c.slip;
+            records_.push_back(rec);
+        }
+        if (Gather)
+        {
+            s.contact = std::uint32_t(nc);
+            contactF_.push_back(F);
+            contactG_.push_back(n.cross(c.Ft));
+            if (Roll::active) contactM_.push_back(M);
+        }
+        else
+        {
+            const vec3 tn = n.cross(c.Ft);
+            f[a] += F;
+            f[b] -= F;
+            t[a] -= r[a]*tn;
+            t[b] -= r[b]*tn;
+            if (Roll::active)
+            {
+                t[a] += M;
+                t[b] -= M;
+            }
+        }
+        ++nc;
+    }
+    nContacts_ = nc;
+    if (!Gather) return;
+
+    // gather: each particle adds its contacts in increasing partner id
+    const std::size_t N = P.size();
+    const vec3* __restrict cF = contactF_.data();
+    const vec3* __restrict cG = contactG_.data();
+    const vec3* __restrict cM = contactM_.data();
+    const std::uint32_t* __restrict inc = inc_.data();
+    const demPairSlot* __restrict slots = pairs_.data();
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        vec3 fi = f[i], ti = t[i];
+        const double ri = r[i];
+        for (std::uint32_t q = incStart_[i]; q < incStart_[i + 1]; ++q)
+        {
+            const std::uint32_t e = inc[q];
+            const demPairSlot& sl = slots[e >> 1];
+            if (!sl.hasHist) continue;
+            if (e & 1) fi -= cF[sl.contact];
+            else fi += cF[sl.contact];
+            ti -= ri*cG[sl.contact];
+            if (Roll::active)
+            {
+                if (e & 1) ti -= cM[sl.contact];
+                else ti += cM[sl.contact];
+            }
+        }
+        f[i] = fi;
+        t[i] = ti;
+    }
+}
+
+void Foam::dem::demSystem::pairForces(double dtHist)
+{
+    dispatchContactModel(model_, [&](auto model)
+    {
+        using M = decltype(model);
+        dispatchRollingModel(rolling_, [&](auto roll)
+        {
+            using R = decltype(roll);
+            if (settings_.deterministicSum)
+            {
+                pairLoop<M, R, true>(dtHist);
+            }
+            else
+            {
+                pairLoop<M, R, false>(dtHist);
+            }
+        });
+    });
+}
