@@ -127,7 +127,7 @@ struct linearSpringDashpot
 {
     static constexpr const char* typeName = "linearSpringDashpot";
 
-    static inline contactForce evaluate
+    [[gnu::always_inline]] static inline contactForce evaluate
     (
         const pairParams& p, double delta, const vec3& n, const vec3& vrel,
         const vec3& vdamp, double mEff, double /*rEff*/, double dt, vec3& hist
@@ -151,7 +151,7 @@ struct hertzMindlin
 {
     static constexpr const char* typeName = "hertzMindlin";
 
-    static inline contactForce evaluate
+    [[gnu::always_inline]] static inline contactForce evaluate
     (
         const pairParams& p, double delta, const vec3& n, const vec3& vrel,
         const vec3& vdamp, double mEff, double rEff, double dt, vec3& hist

@@ -51,7 +51,7 @@ struct rollingNone
     static constexpr bool active = false;
     static constexpr bool hasHistory = false;
 
-    static inline vec3 torque
+    [[gnu::always_inline]] static inline vec3 torque
     (
         const pairParams&, const vec3&, const vec3&, const vec3&, double,
         double, double, const rollingInertia&, double, vec3&
@@ -66,7 +66,7 @@ struct rollingConstantTorque
     static constexpr bool active = true;
     static constexpr bool hasHistory = false;
 
-    static inline vec3 torque
+    [[gnu::always_inline]] static inline vec3 torque
     (
         const pairParams& p, const vec3& /*n*/, const vec3& /*wr*/, const vec3& wrd,
         double FnPos, double /*kn*/, double rEff, const rollingInertia& I, double dt,
@@ -87,7 +87,7 @@ struct rollingEPSD
     static constexpr bool active = true;
     static constexpr bool hasHistory = true;
 
-    static inline vec3 torque
+    [[gnu::always_inline]] static inline vec3 torque
     (
         const pairParams& p, const vec3& n, const vec3& wr, const vec3& wrd,
         double FnPos, double kn, double rEff, const rollingInertia& I, double dt,
