@@ -14,7 +14,8 @@ void Foam::dem::demNeighbourSearch::build
     const demParticles& p,
     double skin,
     const demPeriodicBox& box,
-    std::vector<demPairSlot>& pairs
+    std::vector<demPairSlot>& pairs,
+    bool ordered
 )
 {
     const std::size_t N = p.size();
@@ -116,10 +117,12 @@ void Foam::dem::demNeighbourSearch::build
 
     const vec3 Lp = box.length();
     pairs.reserve(std::size_t(7)*N);
-    // a in storage order (locality of the force loop); the pair is stored
-    // with a = the lower stable id
-    for (std::uint32_t a = 0; a < N; ++a)
+    // a in increasing id (ordered; the storage order if that is sorted) or
+    // in storage order; the pair is stored with a = the lower stable id
+    for (std::uint32_t k = 0; k < N; ++k)
     {
+        const std::uint32_t a = ordered ? idOrder_[k] : k;
+        const std::size_t first = pairs.size();
         const particleId ida = p.id[a];
         const vec3& xa = p.x[a];
         const double ra = p.radius[a];
@@ -159,9 +162,24 @@ void Foam::dem::demNeighbourSearch::build
                     sl.b = b;
                     sl.shift = {{s[0], s[1], s[2]}};
                     sl.hasHist = 0;
-                    sl.contact = 0;
                     pairs.push_back(sl);
                 }
+            }
+        }
+        if (ordered)
+        {
+            // the partners of a in increasing id (a handful: insertion sort)
+            for (std::size_t q = first + 1; q < pairs.size(); ++q)
+            {
+                const demPairSlot sl = pairs[q];
+                const particleId idb = p.id[sl.b];
+                std::size_t j = q;
+                while (j > first && p.id[pairs[j - 1].b] > idb)
+                {
+                    pairs[j] = pairs[j - 1];
+                    --j;
+                }
+                pairs[j] = sl;
             }
         }
     }

@@ -11,12 +11,18 @@ Description
     particles per big-particle volume: still linear, the constant grows with
     the ratio cubed (see docs/dem-kernel.md for why this is acceptable here).
 
-    Pairs are listed in storage order of a (locality), a being the lower
-    stable id of the two, so that each pair is evaluated the same way
-    whatever the storage order; demSystem then sums the pair forces of every
-    particle in increasing partner id (gather), which makes the sum bitwise
-    independent of storage order. spatialOrder() gives a Morton-curve
-    permutation for reordering the storage (locality at large N).
+    Each pair is stored once, a being the lower stable id of the two, so
+    that it is evaluated the same way whatever the storage order. Ordered
+    (the default) the list is sorted by (id_a, id_b): a in increasing id,
+    the partners of one a in increasing id. A plain scatter of the pair
+    forces in list order then adds every particle's contacts in increasing
+    partner id (the partners below it come from earlier a, those above it
+    from its own run of slots), so the sum is bitwise independent of the
+    storage order, the ghosts and the decomposition without a contact
+    buffer or a per-particle sort. Unordered: a in storage order, partners
+    in cell order (reproducible for one storage order only).
+    spatialOrder() gives a Morton-curve permutation for reordering the
+    storage (locality at large N).
 
     Periodic directions: positions are wrapped into [lo, hi) at each build;
     the image of b used by a pair is stored as an integer shift.
@@ -61,7 +67,7 @@ struct demPeriodicBox
     }
 };
 
-//- One candidate pair (16 bytes: the force loop streams these; the spring
+//- One candidate pair (12 bytes: the force loop streams these; the spring
 //  lives in a parallel array touched only by pairs in contact)
 struct demPairSlot
 {
@@ -69,7 +75,6 @@ struct demPairSlot
     std::uint32_t b;          //!< storage index, higher stable id
     std::array<std::int8_t, 3> shift;  //!< periodic image of b (x_b + s L)
     std::uint8_t hasHist;     //!< in contact at the last evaluation (spring set)
-    std::uint32_t contact;    //!< index into the contact force buffer
 };
 
 //- Storage permutation along a Morton curve of cells of size h
@@ -86,13 +91,14 @@ class demNeighbourSearch
     std::vector<std::uint32_t> idOrder_;
 
 public:
-    //- Build the pair list; keys receives (id_a, id_b) of every slot
+    //- Build the pair list (ordered: sorted by (id_a, id_b), see above)
     void build
     (
         const demParticles& p,
         double skin,
         const demPeriodicBox& box,
-        std::vector<demPairSlot>& pairs
+        std::vector<demPairSlot>& pairs,
+        bool ordered = true
     );
 
     //- Storage indices in increasing stable id (valid after build)

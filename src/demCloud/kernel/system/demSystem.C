@@ -306,9 +306,7 @@ std::size_t Foam::dem::demSystem::memoryBytes() const
 {
     return particles_.memoryBytes()
         + pairs_.capacity()*sizeof(demPairSlot)
-        + (pairHist_.capacity() + pairRoll_.capacity() + contactM_.capacity())*sizeof(vec3)
-        + (incStart_.capacity() + inc_.capacity())*sizeof(std::uint32_t)
-        + (contactF_.capacity() + contactG_.capacity())*sizeof(vec3)
+        + (pairHist_.capacity() + pairRoll_.capacity())*sizeof(vec3)
         + triHist_.capacity()*sizeof(triHistory)
         + pairKeys_.capacity()*sizeof(pairKeys_[0])
         + (planeSlots_.capacity() + cylSlots_.capacity())*sizeof(wallSlot)

@@ -59,8 +59,9 @@ struct demSettings
     //  then change inside step()/advance(): map particles by particles().id
     int reorderInterval = 0;
     //- Sum each particle's pair forces in increasing partner id (bitwise
-    //  independent of storage order, ghosts, decomposition); false: scatter
-    //  in list order (faster, reproducible only for the same storage order)
+    //  independent of storage order, ghosts, decomposition: the pair list
+    //  is sorted by (id_a, id_b) and scattered in list order); false: the
+    //  list in storage order (reproducible only for the same storage order)
     bool deterministicSum = true;
     demPeriodicBox periodic;
     //- Stability check: the number of contacts whose explicit dashpots and
@@ -119,11 +120,6 @@ private:
     std::vector<demPairSlot> pairs_;
     std::vector<vec3> pairHist_;    //!< tangential springs, parallel to pairs_
     std::vector<vec3> pairRoll_;    //!< rolling springs (EPSD only), parallel to pairs_
-    std::vector<std::uint32_t> incStart_;  //!< CSR: pair ends of each particle
-    std::vector<std::uint32_t> inc_;       //!< (pair << 1 | b-side), by partner id
-    std::vector<vec3> contactF_;    //!< force on a of each contact this step
-    std::vector<vec3> contactG_;    //!< n x F_t of each contact (torque = -r G)
-    std::vector<vec3> contactM_;    //!< rolling torque on a of each contact
     std::vector<std::pair<particleId, particleId>> pairKeys_;
     std::vector<std::pair<std::uint32_t, particleId>> planeKeys_;
     std::vector<std::pair<std::uint32_t, particleId>> cylKeys_;
@@ -178,7 +174,7 @@ private:
     //- Pair contacts (demSystemPairForces.C): dispatch on the model once,
     //  then the loop over the pair list
     void pairForces(double dtHist);
-    template<class Model, class Roll, bool Gather> void pairLoop(double dtHist);
+    template<class Model, class Roll> void pairLoop(double dtHist);
     //- Wall contacts (demSystemWallForces.C)
     void wallForces(double dtHist);
     template<class Model, class Roll> void wallLoop(double dtHist);

@@ -84,7 +84,7 @@ void Foam::dem::demSystem::rebuild()
     pendingPairs_.clear();
     mergeSprings(old);
 
-    search_.build(P, skin_, settings_.periodic, pairs_);
+    search_.build(P, skin_, settings_.periodic, pairs_, settings_.deterministicSum);
     const std::size_t np = pairs_.size();
     pairKeys_.resize(np);
     pairHist_.resize(np);
@@ -102,34 +102,6 @@ void Foam::dem::demSystem::rebuild()
             pairHist_[s] = it->second.t;
             if (rollHist) pairRoll_[s] = it->second.r;
         }
-    }
-
-    // pair ends of every particle, ordered by partner id (deterministic sum)
-    incStart_.assign(N + 1, 0);
-    for (const demPairSlot& sl : pairs_)
-    {
-        ++incStart_[sl.a + 1];
-        ++incStart_[sl.b + 1];
-    }
-    for (std::size_t i = 0; i < N; ++i) incStart_[i + 1] += incStart_[i];
-    inc_.resize(2*np);
-    {
-        std::vector<std::uint32_t> pos(incStart_.begin(), incStart_.end() - 1);
-        for (std::size_t s = 0; s < np; ++s)
-        {
-            inc_[pos[pairs_[s].a]++] = std::uint32_t(s << 1);
-            inc_[pos[pairs_[s].b]++] = std::uint32_t(s << 1 | 1);
-        }
-    }
-    auto partnerId = [&](std::uint32_t e)
-    {
-        const demPairSlot& sl = pairs_[e >> 1];
-        return P.id[(e & 1) ? sl.a : sl.b];
-    };
-    for (std::size_t i = 0; i < N; ++i)
-    {
-        std::sort(inc_.begin() + incStart_[i], inc_.begin() + incStart_[i + 1],
-            [&](std::uint32_t u, std::uint32_t w) { return partnerId(u) < partnerId(w); });
     }
 
     buildWallCandidates();

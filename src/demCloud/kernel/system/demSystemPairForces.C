@@ -29,7 +29,7 @@ void Foam::dem::demSystem::setContactRecording(bool on, std::vector<particleId> 
     records_.clear();
 }
 
-template<class Model, class Roll, bool Gather>
+template<class Model, class Roll>
 void Foam::dem::demSystem::pairLoop(double dtHist)
 {
     demParticles& P = particles_;
@@ -52,9 +52,6 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
     vec3* __restrict rollHist = Roll::hasHistory ? pairRoll_.data() : nullptr;
     const double* __restrict inertia = P.inertia.data();
     const unsigned char* __restrict ghost = P.ghost.data();
-    contactF_.clear();
-    contactG_.clear();
-    contactM_.clear();
     std::size_t nc = 0;
     const std::size_t np = pairs_.size();
     for (std::size_t k = 0; k < np; ++k)
@@ -117,59 +114,21 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
             rec.slip = c.slip;
             records_.push_back(rec);
         }
-        if (Gather)
+        // scatter in list order: with the ordered list (deterministicSum)
+        // each particle receives its contacts in increasing partner id
+        const vec3 tn = n.cross(c.Ft);
+        f[a] += F;
+        f[b] -= F;
+        t[a] -= r[a]*tn;
+        t[b] -= r[b]*tn;
+        if (Roll::active)
         {
-            s.contact = std::uint32_t(nc);
-            contactF_.push_back(F);
-            contactG_.push_back(n.cross(c.Ft));
-            if (Roll::active) contactM_.push_back(M);
-        }
-        else
-        {
-            const vec3 tn = n.cross(c.Ft);
-            f[a] += F;
-            f[b] -= F;
-            t[a] -= r[a]*tn;
-            t[b] -= r[b]*tn;
-            if (Roll::active)
-            {
-                t[a] += M;
-                t[b] -= M;
-            }
+            t[a] += M;
+            t[b] -= M;
         }
         ++nc;
     }
     nContacts_ = nc;
-    if (!Gather) return;
-
-    // gather: each particle adds its contacts in increasing partner id
-    const std::size_t N = P.size();
-    const vec3* __restrict cF = contactF_.data();
-    const vec3* __restrict cG = contactG_.data();
-    const vec3* __restrict cM = contactM_.data();
-    const std::uint32_t* __restrict inc = inc_.data();
-    const demPairSlot* __restrict slots = pairs_.data();
-    for (std::size_t i = 0; i < N; ++i)
-    {
-        vec3 fi = f[i], ti = t[i];
-        const double ri = r[i];
-        for (std::uint32_t q = incStart_[i]; q < incStart_[i + 1]; ++q)
-        {
-            const std::uint32_t e = inc[q];
-            const demPairSlot& sl = slots[e >> 1];
-            if (!sl.hasHist) continue;
-            if (e & 1) fi -= cF[sl.contact];
-            else fi += cF[sl.contact];
-            ti -= ri*cG[sl.contact];
-            if (Roll::active)
-            {
-                if (e & 1) ti -= cM[sl.contact];
-                else ti += cM[sl.contact];
-            }
-        }
-        f[i] = fi;
-        t[i] = ti;
-    }
 }
 
 void Foam::dem::demSystem::pairForces(double dtHist)
@@ -179,15 +138,7 @@ void Foam::dem::demSystem::pairForces(double dtHist)
         using M = decltype(model);
         dispatchRollingModel(rolling_, [&](auto roll)
         {
-            using R = decltype(roll);
-            if (settings_.deterministicSum)
-            {
-                pairLoop<M, R, true>(dtHist);
-            }
-            else
-            {
-                pairLoop<M, R, false>(dtHist);
-            }
+            pairLoop<M, decltype(roll)>(dtHist);
         });
     });
 }
