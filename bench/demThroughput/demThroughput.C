@@ -14,8 +14,11 @@ Description
     gravity compresses during the warm-up steps.
 
     Prints one line "RESULT key=value ..." with particle-steps/s, contacts
-    per particle and memory. With -liggghts DIR it also writes the same
-    scene for LIGGGHTS 3.8 (data file, STL drum, input script) to DIR.
+    per particle, memory and a hash of the final state (stateHash: equal
+    for two builds whose arithmetic is bitwise the same). With -liggghts DIR it also writes the same
+    scene for LIGGGHTS 3.8 (data file, STL drum, input script in.drum) and
+    for LAMMPS (input script in.drum.lammps, analytic rotating cylinder) to
+    DIR.
 
 Usage
     demThroughput -n N [-steps S] [-warmup W] [-wall cylinder|mesh]
@@ -272,6 +275,34 @@ int main(int argc, char** argv)
             << "thermo_style custom step atoms c_csum\nthermo 100\nthermo_modify lost ignore norm no\n"
             << "run " << warmup << "\n"
             << "run " << steps << "\n";
+
+        // LAMMPS (Debian package, GRANULAR): the same beads and drum, with
+        // the analytic cylinder of the 'cylinder' wall (a closed cylindrical
+        // region turning about its axis: side and end caps rotate with it)
+        // and Hertz-Mindlin with history (pair granular: hertz/material,
+        // Tsuji damping from the restitution, Mindlin tangential, Coulomb)
+        std::ofstream lm(ligDir + "/in.drum.lammps");
+        const std::string law = "hertz/material " + std::to_string(E) + " " + std::to_string(e)
+            + " " + std::to_string(nu) + " tangential mindlin NULL 1.0 " + std::to_string(mu)
+            + " damping tsuji";
+        lm.precision(12);
+        lm  << "# LAMMPS rotating drum, same scene as demThroughput -n " << N << "\n"
+            << "atom_style sphere\natom_modify map array\nboundary f f f\n"
+            << "comm_modify vel yes\nunits si\n"
+            << "read_data particles.data\n"
+            << "neighbor " << 0.1*d << " bin\nneigh_modify delay 0\n"
+            << "pair_style granular\npair_coeff * * " << law << "\n"
+            << "timestep " << dt << "\n"
+            << "fix gravi all gravity 9.81 vector 0.0 0.0 -1.0\n"
+            << "variable theta equal 2*PI*time/" << period << "\n"
+            << "region drum cylinder y 0 0 " << R << " 0 " << L
+            << " side in rotate v_theta 0 0 0 0 1 0 units box\n"
+            << "fix walls all wall/gran/region granular " << law << " region drum\n"
+            << "fix integr all nve/sphere\n"
+            << "compute cc all contact/atom\ncompute csum all reduce sum c_cc\n"
+            << "thermo_style custom step atoms c_csum\nthermo 100\nthermo_modify lost ignore norm no\n"
+            << "run " << warmup << "\n"
+            << "run " << steps << "\n";
     }
 
     const auto& rep = sys.initialise(dt);
@@ -300,13 +331,36 @@ int main(int argc, char** argv)
         const vec3& x = sys.particles().x[i];
         if (x[0]*x[0] + x[2]*x[2] > R*R*1.01 || x[1] < -0.01 || x[1] > L + 0.01) ++lost;
     }
+    // bitwise fingerprint of the final state (positions, velocities, spins in id
+    // order): two builds that claim identical arithmetic must print the same
+    std::uint64_t hash = 1469598103934665603ull;
+    {
+        const demParticles& P = sys.particles();
+        std::vector<std::size_t> byId(P.size());
+        for (std::size_t i = 0; i < byId.size(); ++i) byId[i] = i;
+        std::sort(byId.begin(), byId.end(),
+            [&](std::size_t i, std::size_t j) { return P.id[i] < P.id[j]; });
+        for (const std::size_t i : byId)
+        {
+            for (const vec3* q : {&P.x[i], &P.v[i], &P.omega[i]})
+            {
+                const unsigned char* b = reinterpret_cast<const unsigned char*>(q->data());
+                for (std::size_t k = 0; k < 3*sizeof(double); ++k)
+                {
+                    hash = (hash ^ b[k])*1099511628211ull;
+                }
+            }
+        }
+    }
     std::printf("RESULT code=demFoam wall=%s model=%s N=%ld steps=%ld seconds=%.4f "
         "cpuSeconds=%.4f psps=%.4e cpuPsps=%.4e ppContactsPerParticle=%.3f wallContactsPerParticle=%.3f "
-        "kernelBytesPerParticle=%.1f peakRssBytesPerParticle=%.1f rebuilds=%zu lost=%zu R=%.4f slotsPerParticle=%.2f\n",
+        "kernelBytesPerParticle=%.1f peakRssBytesPerParticle=%.1f rebuilds=%zu lost=%zu R=%.4f slotsPerParticle=%.2f "
+        "stateHash=%016llx\n",
         wall.c_str(), model.c_str(), N, steps, secs, cpu, double(N)*double(steps)/secs,
         double(N)*double(steps)/cpu,
         2*cSum/cN/double(N), wSum/cN/double(N),
         double(sys.memoryBytes())/double(N), 1024.0*double(rss1 - rss0)/double(N),
-        sys.nRebuilds(), lost, R, double(sys.nPairSlots())/double(N));
+        sys.nRebuilds(), lost, R, double(sys.nPairSlots())/double(N),
+        static_cast<unsigned long long>(hash));
     return 0;
 }

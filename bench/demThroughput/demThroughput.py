@@ -1,18 +1,28 @@
 #!/usr/bin/env python3
-"""Rotating-drum throughput benchmark: demFoam's DEM kernel against LIGGGHTS 3.8.
+"""Rotating-drum throughput benchmark: demFoam's DEM kernel against LIGGGHTS 3.8 and LAMMPS.
 
 For each size (default 300, 20000, 200000 particles) the driver demThroughput
 builds the scene, runs it with our kernel and writes the identical scene (same
-initial positions and velocities, same drum triangulation, same material
-values, time step and skin) for LIGGGHTS, which is then run in the same
-script. Printed per size and code: particle-steps/s of the timed steps,
-contacts per particle (particle-particle, both codes sampled every 100 timed
-steps), peak memory per particle (peak RSS of the process / N), and the
-ratio ours/LIGGGHTS. The benchmark is not part of the test suite.
+initial positions and velocities, same material values, time step and skin)
+for LIGGGHTS (the drum as an STL mesh) and for LAMMPS (the drum as a closed
+cylindrical region turning about its axis, pair granular Hertz-Mindlin with
+history), which are run in the same script. The codes are interleaved
+(ours, LIGGGHTS, LAMMPS, ours, ... : a load change on a shared machine hits all
+of them) and each is run --repeat times; the table gives the fastest run of
+each with the spread (slowest/fastest).
+
+Printed per size and code: particle-steps/s of the timed steps (wall clock;
+the peers report wall-clock loop times; per CPU-second where known), contacts per particle
+(particle-particle, sampled every 100 timed steps), our kernel's memory per
+particle (demSystem::memoryBytes / N), peak RSS per particle, and the ratios.
+Ours also runs the linear spring-dashpot law of the tutorials (same scene).
+The benchmark is not part of the test suite.
 
 Usage (repository root):  . etc/bashrc && python3 bench/demThroughput/demThroughput.py
-    [--sizes 300 20000 200000] [--warmup 2000] [--steps S...] [--wall cylinder|mesh|both]
-    [--no-liggghts] [--out FILE] [--repeat R]
+    [--sizes 300 20000 200000] [--warmup 2000] [--steps S...] [--repeat 3]
+    [--wall cylinder|mesh|both] [--no-linear] [--no-liggghts] [--no-lammps] [--out FILE]
+A full run at 200,000 particles takes about an hour on a 2-core machine:
+--sizes 300 20000 for a quick one.
 """
 import argparse
 import os
@@ -21,6 +31,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 
@@ -37,15 +48,15 @@ def run(cmd, cwd=None):
     return out, ru.ru_maxrss * 1024, ru.ru_utime + ru.ru_stime
 
 
-def ensure_liggghts():
-    if shutil.which("liggghts"):
+def ensure_package(exe, package):
+    if shutil.which(exe):
         return True
-    print("installing LIGGGHTS 3.8 (Debian package liggghts) ...", flush=True)
+    print("installing %s (Debian package %s) ..." % (exe, package), flush=True)
     env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
     sudo = [] if os.geteuid() == 0 else ["sudo"]
-    subprocess.call(sudo + ["apt-get", "install", "-y", "liggghts"], env=env,
+    subprocess.call(sudo + ["apt-get", "install", "-y", package], env=env,
                     stdout=subprocess.DEVNULL)
-    return shutil.which("liggghts") is not None
+    return shutil.which(exe) is not None
 
 
 def ensure_driver():
@@ -58,35 +69,36 @@ def ensure_driver():
     return os.path.join(os.environ["FOAM_USER_APPBIN"], "demThroughput")
 
 
-def ours(exe, n, warmup, steps, wall, ligdir):
-    cmd = [exe, "-n", str(n), "-warmup", str(warmup), "-steps", str(steps), "-wall", wall]
-    if ligdir:
-        cmd += ["-liggghts", ligdir]
+def ours(exe, n, warmup, steps, wall, model, scenedir=None):
+    cmd = [exe, "-n", str(n), "-warmup", str(warmup), "-steps", str(steps), "-wall", wall,
+           "-model", model]
+    if scenedir:
+        cmd += ["-liggghts", scenedir]
     out, rss, _ = run(cmd)
     m = re.search(r"^RESULT (.*)$", out, re.M)
     r = dict(kv.split("=") for kv in m.group(1).split())
-    return dict(code="demFoam(%s)" % wall, n=n, steps=steps, seconds=float(r["seconds"]),
-                psps=float(r["psps"]), cpuPsps=float(r["cpuPsps"]), contacts=float(r["ppContactsPerParticle"]),
-                wallContacts=float(r["wallContactsPerParticle"]), rss=rss / n,
+    name = "demFoam(%s)" % wall if model == "hertzMindlin" else "demFoam(%s, linear)" % wall
+    return dict(code=name, n=n, steps=steps, psps=float(r["psps"]), cpuPsps=float(r["cpuPsps"]),
+                contacts=float(r["ppContactsPerParticle"]), rss=rss / n,
                 kernelBytes=float(r["kernelBytesPerParticle"]))
 
 
-def liggghts(ligdir, n, steps):
-    import time
-    t0 = time.time()
-    out, rss, cpu = run(["liggghts", "-in", "in.drum", "-log", "log.liggghts"], cwd=ligdir)
-    wall = time.time() - t0
+def peer(name, cmd, scenedir, n):
+    """LIGGGHTS or LAMMPS on the scene in scenedir (same output format)."""
+    out, rss, _ = run(cmd, cwd=scenedir)
     loops = re.findall(r"Loop time of ([0-9.eE+-]+) on 1 procs for (\d+) steps", out)
     secs, nsteps = float(loops[-1][0]), int(loops[-1][1])
-    # LIGGGHTS reports wall-clock loop times only (process CPU includes start-up)
     # thermo lines of the timed run: "step atoms csum"
     timed = out.split("Loop time")[-2]
     csum = [float(m.group(2)) for m in re.finditer(r"^\s+(\d+)\s+%d\s+([0-9.eE+-]+)\s*$" % n,
                                                     timed, re.M)]
     csum = csum[1:] if len(csum) > 1 else csum      # first line repeats the warm-up end
-    return dict(code="LIGGGHTS 3.8 (mesh)", n=n, steps=nsteps, seconds=secs,
-                psps=n * nsteps / secs, cpuPsps=float("nan"), contacts=sum(csum) / len(csum) / n if csum else float("nan"),
-                wallContacts=float("nan"), rss=rss / n, kernelBytes=float("nan"))
+    # LAMMPS also prints the CPU share of the loop (LIGGGHTS 3.8 does not)
+    cpu = re.findall(r"([0-9.]+)% CPU use with 1 MPI tasks", out)
+    cpuPsps = n * nsteps / (secs * float(cpu[-1]) / 100) if cpu and float(cpu[-1]) > 0 else float("nan")
+    return dict(code=name, n=n, steps=nsteps, psps=n * nsteps / secs, cpuPsps=cpuPsps,
+                contacts=sum(csum) / len(csum) / n if csum else float("nan"),
+                rss=rss / n, kernelBytes=float("nan"))
 
 
 def main():
@@ -96,54 +108,86 @@ def main():
     ap.add_argument("--steps", type=int, nargs="+", default=None,
                     help="timed steps per size (default 20000/2000/500)")
     ap.add_argument("--wall", choices=["cylinder", "mesh", "both"], default="both")
+    ap.add_argument("--no-linear", action="store_true", help="skip ours with the linear law")
     ap.add_argument("--no-liggghts", action="store_true")
+    ap.add_argument("--no-lammps", action="store_true")
     ap.add_argument("--out", default=None, help="also write the table (markdown) here")
-    ap.add_argument("--repeat", type=int, default=1,
-                    help="runs per code and size; the fastest is kept (shared machines)")
+    ap.add_argument("--repeat", type=int, default=3,
+                    help="interleaved runs per code and size; the fastest is kept, with the spread")
     args = ap.parse_args()
     steps = args.steps or [20000 if n <= 1000 else 2000 if n <= 50000 else 500 for n in args.sizes]
     if len(steps) == 1:
         steps = steps * len(args.sizes)
     exe = ensure_driver()
-    have_lig = not args.no_liggghts and ensure_liggghts()
+    have_lig = not args.no_liggghts and ensure_package("liggghts", "liggghts")
+    have_lmp = not args.no_lammps and ensure_package("lmp", "lammps")
     walls = ["cylinder", "mesh"] if args.wall == "both" else [args.wall]
 
     rows = []
     for n, s in zip(args.sizes, steps):
         tmp = tempfile.mkdtemp(prefix="demThroughput%d_" % n)
-        for i, w in enumerate(walls):
-            runs = [ours(exe, n, args.warmup, s, w, tmp if i == 0 and have_lig and k == 0 else None)
-                    for k in range(args.repeat)]
-            r = max(runs, key=lambda q: q["psps"])
+        # our jobs and the peers' in one interleaved round
+        jobs = [(w, "hertzMindlin") for w in walls]
+        if not args.no_linear:
+            jobs.append((walls[0], "linearSpringDashpot"))
+        results = {}
+        t0 = time.time()
+        for k in range(args.repeat):
+            for j, (w, model) in enumerate(jobs):
+                # the first run writes the peers' scene (same warm-up and timed steps)
+                r = ours(exe, n, args.warmup, s, w, model, tmp if k == 0 and j == 0 else None)
+                results.setdefault(r["code"], []).append(r)
+            if have_lig:
+                r = peer("LIGGGHTS 3.8 (mesh)", ["liggghts", "-in", "in.drum", "-log", "none"], tmp, n)
+                results.setdefault(r["code"], []).append(r)
+            if have_lmp:
+                r = peer("LAMMPS (cylinder)", ["lmp", "-in", "in.drum.lammps", "-log", "none"], tmp, n)
+                results.setdefault(r["code"], []).append(r)
+        best = {}
+        for code, runs in results.items():
+            r = dict(max(runs, key=lambda q: q["psps"]))
+            r["spread"] = min(q["psps"] for q in runs) / r["psps"]
+            r["cpuPsps"] = max(q["cpuPsps"] for q in runs)
+            r["runs"] = len(runs)
+            best[code] = r
             rows.append(r)
-            print("%-20s N=%-7d %.3e particle-steps/s  contacts/particle %.2f  peak RSS %.0f B/particle"
-                  % (r["code"], n, r["psps"], r["contacts"], r["rss"]), flush=True)
-        if have_lig:
-            lig = max((liggghts(tmp, n, s) for k in range(args.repeat)), key=lambda q: q["psps"])
-            rows.append(lig)
-            print("%-20s N=%-7d %.3e particle-steps/s  contacts/particle %.2f  peak RSS %.0f B/particle"
-                  % (lig["code"], n, lig["psps"], lig["contacts"], lig["rss"]), flush=True)
-            for r in rows:
-                if r["n"] == n and r["code"].startswith("demFoam"):
-                    r["ratio"] = r["psps"] / lig["psps"]
-                    print("    ratio %s / LIGGGHTS = %.2f (wall-clock loop time)"
-                          % (r["code"], r["ratio"]), flush=True)
+        for code in ("LIGGGHTS 3.8 (mesh)", "LAMMPS (cylinder)"):
+            if code not in best:
+                continue
+            for r in best.values():
+                if r["code"].startswith("demFoam"):
+                    r.setdefault("ratio", {})[code] = r["psps"] / best[code]["psps"]
+        for r in best.values():
+            print("%-28s N=%-7d %.3e particle-steps/s (fastest of %d, spread %.2f)  contacts/particle"
+                  " %.2f  kernel %s B/particle  peak RSS %.0f B/particle %s"
+                  % (r["code"], n, r["psps"], r["runs"], r["spread"], r["contacts"],
+                     "%.0f" % r["kernelBytes"] if r["kernelBytes"] == r["kernelBytes"] else "-",
+                     r["rss"], " ".join("x%.2f vs %s" % (v, c.split()[0])
+                                        for c, v in r.get("ratio", {}).items())), flush=True)
+        print("    (N=%d: %.0f s)" % (n, time.time() - t0), flush=True)
         shutil.rmtree(tmp, ignore_errors=True)
 
-    lines = ["| code | N | timed steps | particle-steps/s | ours/LIGGGHTS "
-             "| ours: particle-steps per CPU-s | pp contacts/particle "
-             "| peak RSS [B/particle] |", "|---|---:|---:|---:|---:|---:|---:|---:|"]
+    lines = ["| code | N | timed steps | particle-steps/s (fastest) | spread | ours/LIGGGHTS "
+             "| ours/LAMMPS | particle-steps per CPU-s | pp contacts/particle "
+             "| kernel memory [B/particle] | peak RSS [B/particle] |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
-        lines.append("| %s | %d | %d | %.3e | %s | %s | %.2f | %.0f |" % (
-            r["code"], r["n"], r["steps"], r["psps"],
-            "%.2f" % r["ratio"] if "ratio" in r else "",
+        ratio = r.get("ratio", {})
+        lines.append("| %s | %d | %d | %.3e | %.2f | %s | %s | %s | %.2f | %s | %.0f |" % (
+            r["code"], r["n"], r["steps"], r["psps"], r["spread"],
+            "%.2f" % ratio["LIGGGHTS 3.8 (mesh)"] if "LIGGGHTS 3.8 (mesh)" in ratio else "",
+            "%.2f" % ratio["LAMMPS (cylinder)"] if "LAMMPS (cylinder)" in ratio else "",
             "%.3e" % r["cpuPsps"] if r["cpuPsps"] == r["cpuPsps"] else "",
-            r["contacts"], r["rss"]))
-    big = [r for r in rows if r["code"] == "demFoam(cylinder)" and r["n"] >= 20000]
+            r["contacts"], "%.0f" % r["kernelBytes"] if r["kernelBytes"] == r["kernelBytes"] else "",
+            r["rss"]))
+    lines.append("\nfastest of %d interleaved runs per code; spread = slowest/fastest; ratios of the "
+                 "wall-clock figures; per CPU-s: ours from getrusage, LAMMPS from its '%% CPU use' "
+                 "line (LIGGGHTS 3.8 prints none)" % args.repeat)
+    big = [r for r in rows if r["code"] == "demFoam(%s)" % walls[0] and r["n"] >= 20000]
     if len(big) >= 2:
-        c = [1 / r["psps"] for r in big]
-        lines.append("\nCost per particle-step (wall), largest/smallest of N >= 20000 (cylinder): %.2f"
-                     % (max(c) / min(c)))
+        c = {r["n"]: 1 / r["psps"] for r in big}
+        lines.append("Cost per particle-step (wall), N=%d / N=%d (%s): %.2f"
+                     % (max(c), min(c), walls[0], c[max(c)] / c[min(c)]))
     print("\n".join(lines))
     if args.out:
         with open(args.out, "w") as f:
