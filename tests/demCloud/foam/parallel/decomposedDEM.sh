@@ -40,13 +40,16 @@ from demLogTable import read_progress
 print(read_progress(open('$work/parallel/log.demParticleFoam').read())[0][-1]['migrations'])") || migrated=
 echo "migrations (all processors): ${migrated:-none}"
 [ "${migrated:-0}" -ge 10 ] || { echo "FAIL: fewer than 10 migrations: the test does not test migration"; exit 1; }
-# every processor of the box meets the others: each must have received ghosts, and the
-# per-processor counts of the balance line must be there
+# the halo must be exercised: ghosts on the processors at the last write (on every one in
+# the short run, while the shaken box still fills it; at least one after the long settling)
+# and the balance line there
 balance=$(grep -o 'particles per processor [0-9]* .. [0-9]* (imbalance max/mean [0-9.e+-]*), ghosts per processor [0-9]* .. [0-9]*' \
     "$work/parallel/log.demParticleFoam" | tail -1)
 echo "balance at the last write: ${balance:-none}"
 minGhosts=$(echo "$balance" | sed -n 's/.*ghosts per processor \([0-9]*\) .. .*/\1/p')
-[ "${minGhosts:-0}" -ge 1 ] || { echo "FAIL: a processor without ghosts (or no balance line): the halo is not exercised"; exit 1; }
+maxGhosts=$(echo "$balance" | sed -n 's/.*ghosts per processor [0-9]* .. \([0-9]*\)$/\1/p')
+if [ "${END:-0.05}" = 0.05 ]; then need=${minGhosts:-0}; else need=${maxGhosts:-0}; fi
+[ "$need" -ge 1 ] || { echo "FAIL: ghosts per processor ${minGhosts:-?} .. ${maxGhosts:-?} (or no balance line): the halo is not exercised"; exit 1; }
 
 "$DEM_PYTHON" - "$work/serial" "$work/parallel" <<'PY'
 import sys, os
