@@ -202,7 +202,6 @@ def run_scene(case, solver, split, start, ranks, repeat):
     cores = os.cpu_count() or 1
     for np_ in ranks:
         if np_ > 1:
-            d = os.path.join(case, "processor0")
             for p in os.listdir(case):
                 if p.startswith("processor"):
                     shutil.rmtree(os.path.join(case, p))
@@ -245,8 +244,9 @@ def liggghts_scaling(work, n, repeat):
     d = os.path.join(work, "liggghts%d" % n)
     os.makedirs(d)
     steps = 2000
+    # the driver writes its Hertz-Mindlin drum for LIGGGHTS (and times our kernel on it)
     subprocess.check_call(["demThroughput", "-n", str(n), "-steps", str(steps), "-warmup", "200",
-                           "-model", "linearSpringDashpot", "-liggghts", d],
+                           "-liggghts", d],
                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     inp = [f for f in os.listdir(d) if f.startswith("in.")][0]
     times = {1: [], 2: []}

@@ -168,6 +168,7 @@ constexpr int tagGhosts1 = 31410;
 constexpr int tagGhosts2 = 31420;
 constexpr int tagState1 = 31430;
 constexpr int tagState2 = 31440;
+constexpr int tagSum = 31450;       // .. 31453: sumOverHolders
 
 //- Doubles per ghost in a state update: x, v, omega, f, torque, and the
 //  fluid's uFluid, omegaFluid, beta and beta_r that a ghost's predicted
@@ -747,33 +748,33 @@ void Foam::demProcessorExchange::sumOverHolders
     const label nNbr = neighbours_.size();
     std::vector<std::vector<scalar>> out(nNbr), in(nNbr);
 
-    // towards the owner: a holder sends its subtotals of the ghosts it got
-    // from n (recv) back to n, which adds them to the copies it sent (send)
-    auto up = [&]
+    // One pass along the routes of a stage: 'from' lists the storage
+    // indices whose subtotals are sent (-1: a dropped duplicate, sends 0),
+    // 'to' those of the other side that receive them, added (towards the
+    // owner) or assigned (the totals back out)
+    auto pass = [&]
     (
-        const List<DynamicList<label>>& send,
-        const List<DynamicList<label>>& recv,
+        const List<DynamicList<label>>& from,
+        const List<DynamicList<label>>& to,
+        bool add,
         int tag
     )
     {
         forAll(neighbours_, n)
         {
-            in[n].assign(nComp*send[n].size(), 0);
-            if (send[n].size())
+            in[n].assign(nComp*to[n].size(), 0);
+            if (to[n].size())
             {
                 comms_->postReceive(n, in[n].data(), in[n].size()*sizeof(scalar), tag);
             }
-        }
-        forAll(neighbours_, n)
-        {
-            out[n].assign(nComp*recv[n].size(), 0);
-            forAll(recv[n], k)
+            out[n].assign(nComp*from[n].size(), 0);
+            forAll(from[n], k)
             {
-                const label i = recv[n][k];
+                const label i = from[n][k];
                 if (i < 0) continue;
                 for (label c = 0; c < nComp; ++c) out[n][nComp*k + c] = sub[nComp*i + c];
             }
-            if (recv[n].size())
+            if (from[n].size())
             {
                 comms_->postSend(n, out[n].data(), out[n].size()*sizeof(scalar), tag);
             }
@@ -781,58 +782,24 @@ void Foam::demProcessorExchange::sumOverHolders
         comms_->waitAll();
         forAll(neighbours_, n)
         {
-            forAll(send[n], k)
+            forAll(to[n], k)
             {
-                const label i = send[n][k];
-                for (label c = 0; c < nComp; ++c) sub[nComp*i + c] += in[n][nComp*k + c];
-            }
-        }
-    };
-    // away from the owner: the totals to the holders of the copies
-    auto down = [&]
-    (
-        const List<DynamicList<label>>& send,
-        const List<DynamicList<label>>& recv,
-        int tag
-    )
-    {
-        forAll(neighbours_, n)
-        {
-            in[n].assign(nComp*recv[n].size(), 0);
-            if (recv[n].size())
-            {
-                comms_->postReceive(n, in[n].data(), in[n].size()*sizeof(scalar), tag);
-            }
-        }
-        forAll(neighbours_, n)
-        {
-            out[n].assign(nComp*send[n].size(), 0);
-            forAll(send[n], k)
-            {
-                const label i = send[n][k];
-                for (label c = 0; c < nComp; ++c) out[n][nComp*k + c] = sub[nComp*i + c];
-            }
-            if (send[n].size())
-            {
-                comms_->postSend(n, out[n].data(), out[n].size()*sizeof(scalar), tag);
-            }
-        }
-        comms_->waitAll();
-        forAll(neighbours_, n)
-        {
-            forAll(recv[n], k)
-            {
-                const label i = recv[n][k];
+                const label i = to[n][k];
                 if (i < 0) continue;
-                for (label c = 0; c < nComp; ++c) sub[nComp*i + c] = in[n][nComp*k + c];
+                for (label c = 0; c < nComp; ++c)
+                {
+                    scalar& v = sub[nComp*i + c];
+                    v = add ? v + in[n][nComp*k + c] : in[n][nComp*k + c];
+                }
             }
         }
     };
-    constexpr int tagSum = 31450;
-    if (forwarding_) up(send2_, recv2_, tagSum);
-    up(send1_, recv1_, tagSum + 1);
-    down(send1_, recv1_, tagSum + 2);
-    if (forwarding_) down(send2_, recv2_, tagSum + 3);
+    // the ghosts' shares back to the owner (stage 2, then stage 1), the
+    // owner's totals out again (stage 1, then stage 2)
+    if (forwarding_) pass(recv2_, send2_, true, tagSum);
+    pass(recv1_, send1_, true, tagSum + 1);
+    pass(send1_, recv1_, false, tagSum + 2);
+    if (forwarding_) pass(send2_, recv2_, false, tagSum + 3);
 
     for (std::size_t i = 0; i < N; ++i)
     {
