@@ -37,3 +37,11 @@ foreach(variant "2;divided" "4;divided" "2;gaussian" "2;centre")
 endforeach()
 add_test(NAME demFluidCoupling.restartContinues COMMAND bash "${dir}/coupledParallel.sh" restart)
 set_tests_properties(demFluidCoupling.restartContinues PROPERTIES LABELS case TIMEOUT 600)
+# Two-way coupled restarts on 2 and 4 processors, bit for bit against the uninterrupted
+# decomposed run (issue 15)
+foreach(np 2 4)
+    add_test(NAME demFluidCoupling.restartContinues.np${np}
+        COMMAND bash "${dir}/coupledParallel.sh" restart${np})
+    set_tests_properties(demFluidCoupling.restartContinues.np${np}
+        PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 900)
+endforeach()

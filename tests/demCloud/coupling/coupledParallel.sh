@@ -9,15 +9,26 @@
 # dashpot prediction by more than 1e-9).
 # With N = restart: a serial run stopped at 0.015 s and restarted must end bit for bit
 # where the uninterrupted run ends (liquid fraction, particle forces and the fluid's sink
-# are rebuilt from the written state).
+# are rebuilt from the written state); restart2, restart4: the same on 2 or 4 processors
+# (the decomposed run stopped, restarted from its processor folders, against the
+# uninterrupted decomposed run: the ghosts, the halo's void-fraction shares and the
+# neighbour buffers are rebuilt from the written state too).
 #   coupledParallel.sh N [kernel]   (N 2: cut at mid-height; 4: also at mid-width;
-#                                    N restart: serial restart check;
+#                                    N restart, restart2, restart4: restart checks;
 #                                    kernel divided (default), centre or gaussian)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 . "$here/../../../etc/bashrc"
 np=${1:-2}
 kernel=${2:-divided}
+# restart mode and the processors of both runs (1: serial)
+restart=no; ranks=$np
+case $np in
+    restart) restart=yes; ranks=1 ;;
+    restart[0-9]*) restart=yes; ranks=${np#restart} ;;
+    [0-9]*) ;;
+    *) echo "coupledParallel.sh: N must be 2, 4, restart, restart2 or restart4, not '$np'" >&2; exit 2 ;;
+esac
 work=$(mktemp -d "${TMPDIR:-/tmp}/demTest-coupledParallel-XXXXXX")
 trap '[ -n "${DEM_KEEP_TEST_CASES:-}" ] || rm -rf "$work"' EXIT
 
@@ -35,7 +46,7 @@ prepare() {
             s/^    seed        1;/    seed        1;\n    UFluctuation 0.05;/' "$d/constant/demCloudProperties"
     sed -i 's/^endTime .*/endTime         0.03;/; s/^writeInterval .*/writeInterval   0.015;/' \
         "$d/system/controlDict"
-    local n="(1 2 1)" nsub=$np; [ "$np" = 4 ] && n="(2 2 1)"; [ "$np" = restart ] && nsub=1
+    local n="(1 2 1)" nsub=$ranks; [ "$ranks" = 4 ] && n="(2 2 1)"; [ "$ranks" = 1 ] && n="(1 1 1)"
     cat > "$d/system/decomposeParDict" <<EOF
 FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
 numberOfSubdomains $nsub;
@@ -52,15 +63,39 @@ EOF
     runIn "$d" demInsertParticles
 }
 
+# runTo <case> <endTime>: serially, or decomposed (decomposePar at the first call) on
+# $ranks processors, continuing from the latest time
+runTo() {
+    local d=$1
+    sed -i "s/^endTime .*/endTime         $2;/; s/^startFrom .*/startFrom       latestTime;/" \
+        "$d/system/controlDict"
+    if [ "$ranks" = 1 ]; then
+        runIn "$d" demPimpleFoam
+        return
+    fi
+    [ -d "$d/processor0" ] || runIn "$d" decomposePar
+    ( cd "$d" && mpirun -np "$ranks" --oversubscribe demPimpleFoam -parallel > "log.demPimpleFoam.$2" 2>&1 ) \
+        || { echo "FAIL: mpirun -np $ranks demPimpleFoam to $2"; tail -25 "$d/log.demPimpleFoam.$2"; exit 1; }
+}
+reconstructIfDecomposed() {
+    [ "$ranks" = 1 ] || runIn "$1" reconstructPar -latestTime -lagrangianFields '(".*")'
+}
+
+# the reference: serial for N processors, uninterrupted on N processors for a restart
 prepare "$work/serial"
-runIn "$work/serial" demPimpleFoam
+if [ "$restart" = yes ]; then
+    runTo "$work/serial" 0.03
+    reconstructIfDecomposed "$work/serial"
+else
+    runIn "$work/serial" demPimpleFoam
+fi
 prepare "$work/parallel"
-if [ "$np" = restart ]; then
-    sed -i 's/^endTime .*/endTime         0.015;/' "$work/parallel/system/controlDict"
-    runIn "$work/parallel" demPimpleFoam
-    sed -i 's/^endTime .*/endTime         0.03;/; s/^startFrom .*/startFrom       latestTime;/' \
-        "$work/parallel/system/controlDict"
-    runIn "$work/parallel" demPimpleFoam
+if [ "$restart" = yes ]; then
+    runTo "$work/parallel" 0.015
+    [ "$ranks" = 1 ] || [ -d "$work/parallel/processor0/0.015/lagrangian/demCloud" ] \
+        || { echo "FAIL: no decomposed cloud written at 0.015"; exit 1; }
+    runTo "$work/parallel" 0.03
+    reconstructIfDecomposed "$work/parallel"
 else
     runIn "$work/parallel" decomposePar
     ( cd "$work/parallel" && mpirun -np "$np" --oversubscribe demPimpleFoam -parallel > log.demPimpleFoam 2>&1 ) \
@@ -90,10 +125,11 @@ a_p = read_internal_field(f"{sys.argv[2]}/0.03/alphac", 768)
 dx, dv = np.abs(x_s - x_p).max(), np.abs(v_s - v_p).max()
 dU, da = np.abs(U_s - U_p).max(), np.abs(a_s - a_p).max()
 print(f"{crossed} particles crossed the mid-height cut; liquid speed up to {np.abs(U_s).max():.2e} m/s")
-what = "uninterrupted vs restarted" if sys.argv[3] == "restart" else f"serial vs {sys.argv[3]} processors"
+restart = sys.argv[3].startswith("restart")
+what = f"uninterrupted vs restarted ({sys.argv[3]})" if restart else f"serial vs {sys.argv[3]} processors"
 print(f"{what} ({sys.argv[4]} kernel): max |dx| = {dx:.2e} m, |dv| = {dv:.2e} m/s, "
       f"|dU| = {dU:.2e} m/s, |d alphac| = {da:.2e}")
-tol = 0.0 if sys.argv[3] == "restart" else 1e-9    # a restart is exact
+tol = 0.0 if restart else 1e-9    # a restart is exact
 ok = crossed > 0 and max(dx, dv, dU, da) <= tol and np.abs(U_s).max() > 1e-6
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
