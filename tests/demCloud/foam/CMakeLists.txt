@@ -28,6 +28,24 @@ add_test(NAME demParticleFoam.redecomposedRestartContinues.np4
     COMMAND bash "${dir}/cloud/redecomposedRestart.sh")
 set_tests_properties(demParticleFoam.redecomposedRestartContinues.np4
     PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
+# Migration stress (issue 15): a particle gas crossing the processor patches back and forth,
+# closed and z-periodic boxes, 2 and 4 processors (the edge where four meet): a minimum
+# migration count, the id set at every write, bitwise equal to serial. The long label:
+# 1e6 migrations and more (e = 1, mu = 0: the gas keeps its speed; 12 s at 5 m/s, about
+# 110,000 migrations per simulated second: a few hours on 2 cores)
+foreach(variant "2;closed" "2;periodic" "4;closed" "4;periodic")
+    list(GET variant 0 np)
+    list(GET variant 1 box)
+    add_test(NAME demProcessorExchange.migrationStress.${box}.np${np}
+        COMMAND bash "${dir}/parallel/migrationStress.sh" ${np} ${box})
+    set_tests_properties(demProcessorExchange.migrationStress.${box}.np${np}
+        PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
+endforeach()
+add_test(NAME demProcessorExchange.migrationStressMillion.periodic.np4
+    COMMAND bash "${dir}/parallel/migrationStress.sh" 4 periodic 12 5 500)
+set_tests_properties(demProcessorExchange.migrationStressMillion.periodic.np4
+    PROPERTIES LABELS long PROCESSORS 2 TIMEOUT 14400
+    ENVIRONMENT "MIN_MIGRATIONS=1000000;MIGRATION_MU=0;MIGRATION_SKIN=0.002")
 # Every detector of the processor exchange fires on its injected fault
 add_test(NAME demProcessorExchange.faultsAreDetected.np2
     COMMAND bash "${dir}/parallel/faultInjection.sh")

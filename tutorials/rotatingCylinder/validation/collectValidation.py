@@ -32,6 +32,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "tests", "tools"))
+from foamFieldIO import read_cloud_field  # noqa: E402
+
 R, OMEGA = 0.025, 2 * math.pi * 0.93
 T0 = 0.5
 
@@ -49,6 +52,10 @@ def read_dat(path):
 
 
 def of_list(path):
+    with open(path, "rb") as f:
+        head = f.read(2048)
+    if re.search(rb"format\s+binary\s*;", head):    # the tutorials write binary
+        return read_cloud_field(path)
     txt = open(path).read()
     u = re.search(r"\n(\d+)\s*\{([^}]*)\}", txt)
     if u:       # a uniform list, N{value}

@@ -718,7 +718,7 @@ void Foam::demCloud::write()
         );
         cells.push_back
         (
-            demProgressTable::count(returnReduce(exchange_->nMigrated(), sumOp<label>()))
+            demProgressTable::count(exchange_->nMigrated())
         );
         cells.push_back(demProgressTable::count(exchange_->nRebuilds()));
         // load balance: own particles per processor, max/mean, in the

@@ -162,8 +162,40 @@ void exchangeGhosts
     }
 }
 
+//- An emigrant: its state, then its contact histories
+void putEmigrant
+(
+    byteBuffer& b,
+    const particleState& st,
+    const std::vector<dem::historyRecord>& hist
+)
+{
+    st.put(b);
+    b.put(std::uint32_t(hist.size()));
+    for (const dem::historyRecord& h : hist)
+    {
+        b.put(h.kind); b.put(h.a); b.put(h.b);
+        b.put(h.hist[0]); b.put(h.hist[1]); b.put(h.hist[2]);
+    }
+}
+
+//- The contact histories that follow an emigrant's state
+std::vector<dem::historyRecord> getHistory(byteBuffer& b)
+{
+    std::vector<dem::historyRecord> hist(b.get<std::uint32_t>());
+    for (dem::historyRecord& h : hist)
+    {
+        h.kind = b.get<decltype(h.kind)>();
+        h.a = b.get<decltype(h.a)>();
+        h.b = b.get<decltype(h.b)>();
+        for (int k = 0; k < 3; ++k) h.hist[k] = b.get<double>();
+    }
+    return hist;
+}
+
 //- Message tags of the exchange (OpenFOAM's own messages use small tags)
 constexpr int tagMigrate = 31400;
+constexpr int tagMigrate2 = 31405;  // emigrants forwarded one processor on
 constexpr int tagGhosts1 = 31410;
 constexpr int tagGhosts2 = 31420;
 constexpr int tagState1 = 31430;
@@ -505,13 +537,7 @@ void Foam::demProcessorExchange::migrate
                 continue;
             }
             ++nCandidates;
-            st.put(out[n]);
-            out[n].put(std::uint32_t(hist.size()));
-            for (const dem::historyRecord& h : hist)
-            {
-                out[n].put(h.kind); out[n].put(h.a); out[n].put(h.b);
-                out[n].put(h.hist[0]); out[n].put(h.hist[1]); out[n].put(h.hist[2]);
-            }
+            putEmigrant(out[n], st, hist);
         }
         if (nCandidates == 0)
         {
@@ -538,34 +564,53 @@ void Foam::demProcessorExchange::migrate
 
     std::vector<byteBuffer> in = exchangeBuffers(*comms_, out, tagMigrate);
 
-    nAdopted = 0;
-    for (byteBuffer& b : in)
+    // Adopt what lies in the local cells. A particle that crossed the edge or
+    // corner where this processor's neighbours meet (it went to a processor
+    // that shares no face with the one it left) is not in the cells of the
+    // neighbours it was sent to: they forward it once more, to their other
+    // neighbours it is near (the stage 2 of the ghosts); a copy that arrives
+    // twice, from both processors between, is adopted once.
+    std::unordered_set<dem::particleId> adopted;
+    std::vector<byteBuffer> out2(forwarding_ ? neighbours_.size() : 0);
+    auto adoptFrom = [&](std::vector<byteBuffer>& bufs, bool forward)
     {
-        while (!b.done())
+        forAll(neighbours_, from)
         {
-            const particleState st = particleState::get(b);
-            std::vector<dem::historyRecord> hist(b.get<std::uint32_t>());
-            for (dem::historyRecord& h : hist)
+            byteBuffer& b = bufs[from];
+            while (!b.done())
             {
-                h.kind = b.get<decltype(h.kind)>();
-                h.a = b.get<decltype(h.a)>();
-                h.b = b.get<decltype(h.b)>();
-                for (int k = 0; k < 3; ++k) h.hist[k] = b.get<double>();
-            }
-            const point x(st.x[0], st.x[1], st.x[2]);
-            if (mesh_.findCell(x, polyMesh::CELL_TETS) >= 0)
-            {
-                st.addTo(s, false);
-                s.importHistory(st.id, hist);
-                ++nAdopted;
-                if (fault_ == "duplicateImmigrant" && !faultDone_)
+                const particleState st = particleState::get(b);
+                const std::vector<dem::historyRecord> hist = getHistory(b);
+                const point x(st.x[0], st.x[1], st.x[2]);
+                if (mesh_.findCell(x, polyMesh::CELL_TETS) >= 0)
                 {
-                    st.addTo(s, false);     // test fault: a second copy
-                    faultDone_ = true;
+                    if (!adopted.insert(st.id).second) continue;
+                    st.addTo(s, false);
+                    s.importHistory(st.id, hist);
+                    if (fault_ == "duplicateImmigrant" && !faultDone_)
+                    {
+                        st.addTo(s, false);     // test fault: a second copy
+                        faultDone_ = true;
+                    }
+                }
+                else if (forward)
+                {
+                    forAll(neighbours_, n)
+                    {
+                        if (n == from || !nearPatch(x, n)) continue;
+                        putEmigrant(out2[n], st, hist);
+                    }
                 }
             }
         }
+    };
+    adoptFrom(in, forwarding_);
+    if (forwarding_)
+    {
+        std::vector<byteBuffer> in2 = exchangeBuffers(*comms_, out2, tagMigrate2);
+        adoptFrom(in2, false);
     }
+    nAdopted = label(adopted.size());
     nLeft = leaving.size();
 }
 

@@ -14,7 +14,10 @@ Description
     - migration (at rebuilds): a particle no longer inside the local cells is
       sent, with its state and its contact history, to the neighbours whose
       processor patches are within the halo width; the one that finds it in
-      its cells adopts it. The global particle count is checked at every
+      its cells adopts it. A particle that crossed an edge or corner into a
+      processor that shares no patch with the one it left is forwarded once
+      more by the neighbours between, like the ghosts below (adopted once if
+      both forward it). The global particle count is checked at every
       rebuild: a particle is never lost or duplicated silently;
     - halo (the near-boundary volumes of Ushijima & Nezu, Fig. 1): particles
       within the halo width (largest diameter + skin) of a processor patch are
@@ -210,6 +213,8 @@ public:
 
         scalar haloWidth() const { return haloWidth_; }
         const labelList& neighbours() const { return neighbours_; }
+        //- Particles that changed processor since this run started, all processors
+        //  together (the same on every processor: from the rebuild's reduction)
         label nMigrated() const { return nMigrated_; }
         label nRebuilds() const { return nRebuilds_; }
 
