@@ -16,3 +16,14 @@ set_tests_properties(demPimpleFoam.oscillatingPipe.np4 PROPERTIES LABELS paralle
 # the plain parser, refusals
 add_test(NAME foamRun.serialAndNp2 COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/foamRun/foamRun.sh")
 set_tests_properties(foamRun.serialAndNp2 PROPERTIES LABELS "case;parallel" PROCESSORS 2 TIMEOUT 300)
+# tutorials/rotatingCylinder, shortened (issue 15): the rotation starting inside the run, the
+# exact cylinder wall, the end plates, tilted gravity; serial against 4 processors bit for
+# bit (the 4 bfcMesh sub-blocks meeting at the axis; axial slabs), the bed lifted by the wall
+foreach(variant "H-N3A3;blocks" "I-N3A3;slabs")
+    list(GET variant 0 drum)
+    list(GET variant 1 how)
+    add_test(NAME demParticleFoam.rotatingDrum.${drum}.${how}.np4
+        COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/demParticleFoam/rotatingDrum.sh" ${drum} 4 ${how})
+    set_tests_properties(demParticleFoam.rotatingDrum.${drum}.${how}.np4
+        PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 900)
+endforeach()
