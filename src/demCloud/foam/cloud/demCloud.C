@@ -175,13 +175,19 @@ void Foam::demCloud::readParticles()
     // A start time without the cloud (a write cut short, a wrong startTime)
     // would otherwise run on with no particles at all
     const fileName dir = mesh_.time().timePath()/cloud::prefix/cloudName_;
-    if
+    const bool present = returnReduce
     (
-        !returnReduce
-        (
-            isFile(dir/"coordinates") || isFile(dir/"positions"), orOp<bool>()
-        )
-    )
+        isFile(dir/"coordinates") || isFile(dir/"positions"), orOp<bool>()
+    );
+    if (!present && dict_.found("injection"))
+    {
+        // the injection brings all particles
+        Info<< "demCloud " << cloudName_ << ": no particles at the start time "
+            << mesh_.time().timeName() << "; the injection brings them" << endl;
+        restartForces_ = false;
+        return;
+    }
+    if (!present)
     {
         FatalErrorInFunction
             << "No particles of cloud " << cloudName_ << " at the start time "
@@ -274,7 +280,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
             "skin", "maxInitialOverlap", "reorderInterval", "checkFinite", "deterministicSum",
             "tangentialDamping", "clipNormalForce", "rollingModel", "rollingDampingRatio",
             "wallPairRule", "wallPairs", "contactOutput", "snapshots", "graphics",
-            "species", "wallMaterials", "walls", "insertion", "coupling"
+            "species", "wallMaterials", "walls", "insertion", "injection", "coupling"
         },
         "demCloud " + cloudName_, true
     );
@@ -324,6 +330,13 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     applyDemWallMotions(wallMotions_, mesh_.time().value(), system_->walls());
 
     readParticles();
+    if (dict_.found("injection"))
+    {
+        injection_.reset
+        (
+            new demRateInjection(mesh_, dict_, cloudName_, species_, *system_)
+        );
+    }
 
     if (dict_.found("contactOutput"))
     {
@@ -555,6 +568,12 @@ void Foam::demCloud::evolve()
             writeContacts();
             system_->setContactRecording(false);
         }
+        // the particles due by the end of this step (placed before the
+        // redistribution below, which builds their ghosts and lists)
+        if (injection_)
+        {
+            injection_->inject(*system_, exchange_.get());
+        }
         // every particle on the processor of its cell, periodic positions
         // wrapped: the state a write and a restart read back, and what the
         // fluid coupling needs after each of its steps. A DEM-only run
@@ -755,6 +774,10 @@ void Foam::demCloud::write()
     if (!balance.empty())
     {
         Info<< "demCloud " << cloudName_ << ": " << balance.c_str() << endl;
+    }
+    if (injection_)
+    {
+        injection_->write();
     }
     if (graphics_)
     {

@@ -34,7 +34,9 @@ Description
     species { ... }                       // demSpeciesDict.H
     wallMaterials { ... }                 // demWallPatches.H
     walls { ... }
-    insertion { ... }                     // demRandomInsertion.H
+    insertion { ... }                     // demRandomInsertion.H (before the run)
+    injection { ... }                     // optional: rate-based insertion during
+                                          // the run (demRateInjection.H)
     periodic                              // optional: periodic directions
     {                                     // over the mesh's extent (cyclic
         directions  (z);                  // ends; not decomposed across)
@@ -86,6 +88,7 @@ SourceFiles
 #include "demSnapshotWriter.H"
 #include "demGraphicsFeed.H"
 #include "demProgressTable.H"
+#include "demRateInjection.H"
 
 #include <memory>
 #include <vector>
@@ -124,6 +127,9 @@ class demCloud
         //- Migration and halo exchange (parallel runs only)
         std::unique_ptr<demProcessorExchange> exchange_;
 
+        //- Rate-based insertion during the run (absent unless 'injection')
+        std::unique_ptr<demRateInjection> injection_;
+
         //- Per-contact output at write times ('contactOutput'): on, and the
         //  particles it is limited to (empty: all contacts)
         bool contactOutput_ = false;
@@ -154,7 +160,8 @@ class demCloud
 
         dem::demSettings readSettings() const;
 
-        //- Particles of the cloud at the current time into the system
+        //- Particles of the cloud at the current time into the system (none
+        //  if the time has no cloud and the case has an 'injection')
         void readParticles();
 
         //- The contacts recorded in this step into

@@ -233,6 +233,23 @@ void Foam::demProcessorExchange::verifyInventory
 }
 
 
+void Foam::demProcessorExchange::addToInventory
+(
+    label n,
+    scalar mass,
+    scalar idSum,
+    scalar idSqSum
+)
+{
+    // before the first rebuild the inventory is taken from the particles
+    if (nGlobal0_ < 0) return;
+    nGlobal0_ += n;
+    mass0_ += mass;
+    idSum0_ += idSum;
+    idSqSum0_ += idSqSum;
+}
+
+
 Foam::demProcessorExchange::demProcessorExchange
 (
     const fvMesh& mesh,

@@ -220,6 +220,12 @@ public:
         //- Wall time spent exchanging so far [s]
         scalar exchangeTime() const { return exchangeTime_; }
 
+        //- Particles added during the run (injection): n particles of the
+        //  given total mass and sums of ids and squared ids (as the
+        //  inventory counts them: origId + 1e9 origProcId), the same values
+        //  on every processor; the inventory checks expect them from now on
+        void addToInventory(label n, scalar mass, scalar idSum, scalar idSqSum);
+
         //- Sum per-particle values over the processors that hold the
         //  particle (owner and ghosts), through the ghost routes of the last
         //  rebuild only: each holder ends with its own values plus what the

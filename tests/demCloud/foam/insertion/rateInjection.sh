@@ -1,0 +1,193 @@
+#!/usr/bin/env bash
+# Case test (issue 16): rate-based injection during a demParticleFoam run. The demBox
+# fixture starts empty and gets 2000 particles/s over [0.01, 0.08] s into a box high
+# up, with the initial velocity (0 0 -0.5); writes every 0.02 s to 0.1 s. Asserts:
+#   - the count at each write is floor(2000 (min(t, 0.08) - 0.01)) (no failed
+#     placements in this sparse box) and the log line reports it;
+#   - no overlap between particles or with the walls (none at all while they fall
+#     freely, < 5 % of the radius once they land);
+#   - free fall: up to t = 0.06 every particle has U = U0 + g (t - t_k), t_k the end
+#     of the time step in which particle k became due (to 1e-9 m/s);
+#   - restart: 0 -> 0.1 equals 0 -> 0.04, 0.04 -> 0.1 bit for bit (all fields and the
+#     injection state);
+#   - with N > 1: the same on N processors, and equal to the serial run bit for bit;
+#   - bad input: a negative rate, end <= start, an unknown species, a region outside
+#     the mesh and an unknown keyword are refused naming the file and the keyword.
+#   rateInjection.sh [N]
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+DEM_TEST_TOP=$(cd "$here/../../../.." && pwd)
+. "$here/../demCaseSetup.sh"
+np=${1:-1}
+work=$(mktemp -d "${TMPDIR:-/tmp}/demTest-rateInjection-XXXXXX")
+trap '[ -n "${DEM_KEEP_TEST_CASES:-}" ] || rm -rf "$work"' EXIT
+
+injectionDict='injection
+{
+    region
+    {
+        type    box;
+        min     (0.005 0.005 0.05);
+        max     (0.045 0.045 0.085);
+    }
+    species     { N3 0.5; A3 0.5; }
+    rate        2000;
+    start       0.01;
+    end         0.08;
+    velocity    (0 0 -0.5);
+    seed        7;
+    maxAttempts 20;
+}'
+
+# prepare <dir> <endTime> <np>: the empty box with the injection
+prepare() {
+    local d=$1 endTime=$2 n=$3
+    cp -r "$DEM_PROJECT_DIR/tests/cases/demBox" "$d"
+    sed -i "s/^endTime .*/endTime         $endTime;/; s/^deltaT .*/deltaT          1e-3;/;
+            s/^writeControl .*/writeControl    runTime;/; s/^writeInterval .*/writeInterval   0.02;/" \
+        "$d/system/controlDict"
+    printf '%s\n' "$injectionDict" >> "$d/constant/demCloudProperties"
+    # gravity along the tall side of the box
+    sed -i 's/^value .*/value           (0 0 -9.81);/' "$d/constant/g"
+    sed -i "s/^numberOfSubdomains .*/numberOfSubdomains $n;/; s/n           (2 2 1);/n           ($n 1 1);/" \
+        "$d/system/decomposeParDict"
+    runIn "$d" blockMesh
+    [ "$n" -gt 1 ] && runIn "$d" decomposePar
+    return 0
+}
+
+prepare "$work/serial" 0.1 1
+runIn "$work/serial" demParticleFoam
+
+# the restart (on np processors)
+prepare "$work/restarted" 0.04 "$np"
+runOn "$work/restarted" "$np" demParticleFoam
+sed -i "s/^startFrom .*/startFrom       latestTime;/; s/^endTime .*/endTime         0.1;/" \
+    "$work/restarted/system/controlDict"
+runOn "$work/restarted" "$np" demParticleFoam
+grep -q "state read: 60 handled, 60 inserted, 0 failed" "$work/restarted/log.demParticleFoam" \
+    || { echo "FAIL: the restart did not read the injection state"; exit 1; }
+cases=("$work/serial" "$work/restarted")
+if [ "$np" -gt 1 ]; then
+    prepare "$work/parallel" 0.1 "$np"
+    runParallel "$work/parallel" "$np" demParticleFoam
+    for d in "$work/parallel" "$work/restarted"; do runIn "$d" reconstructPar; done
+    cases+=("$work/parallel")
+fi
+
+"$DEM_PYTHON" - "${cases[@]}" <<'PY'
+import sys, os, math, re
+sys.path.insert(0, os.path.join(os.environ["DEM_PROJECT_DIR"], "tests", "tools"))
+import numpy as np
+from foamFieldIO import read_cloud_field
+fields = ("x", "U", "omega", "d", "speciesId", "f")
+def cloud(case, t):
+    d = f"{case}/{t}/lagrangian/demCloud"
+    if not os.path.isfile(f"{d}/origId"):
+        return None
+    key = read_cloud_field(f"{d}/origProcId").astype(np.int64) * 2**32 + read_cloud_field(f"{d}/origId").astype(np.int64)
+    o = np.argsort(key)
+    return {"id": key[o], **{f: read_cloud_field(f"{d}/{f}")[o] for f in fields}}
+
+rate, start, end, dt, g, U0 = 2000.0, 0.01, 0.08, 1e-3, -9.81, np.array([0, 0, -0.5])
+due = lambda t: 0 if t < start else int(math.floor(rate * (min(t, end) - start) + 1e-6))
+# t_k: the end of the first step after which request k is due
+tk = {}
+for n in range(1, 101):
+    for k in range(len(tk), due(n * dt)):
+        tk[k] = n * dt
+ok = True
+def fail(msg):
+    global ok
+    ok = False
+    print("FAIL:", msg)
+
+serial = sys.argv[1]
+log = open(f"{serial}/log.demParticleFoam").read()
+for t in ("0.02", "0.04", "0.06", "0.08", "0.1"):
+    c = cloud(serial, t)
+    n = 0 if c is None else len(c["id"])
+    want = due(float(t))
+    print(f"t = {t}: {n} particles, floor(rate (t - start)) = {want}")
+    if n != want:
+        fail(f"{n} particles at {t}, expected {want}")
+        continue
+    if f"demCloud demCloud: injection inserted {want} of {want} requested (0 failed) by t = {t}" not in log:
+        fail(f"no log line with the counts at {t}")
+    ids = c["id"] - c["id"][0]
+    if not np.array_equal(ids, np.arange(n)):
+        fail(f"ids at {t} are not consecutive")
+    x, r = c["x"], 0.5 * c["d"]
+    gap = np.linalg.norm(x[:, None, :] - x[None, :, :], axis=2) - (r[:, None] + r[None, :])
+    np.fill_diagonal(gap, np.inf)
+    rel = (gap / np.minimum(r[:, None], r[None, :])).min()
+    free = float(t) <= 0.06
+    print(f"   smallest gap / smaller radius {rel:.3e}")
+    if rel < (-1e-9 if free else -0.05):
+        fail(f"overlap {rel:.3e} of the radius at {t}")
+    lo = (x - r[:, None]).min(axis=0); hi = (x + r[:, None]).max(axis=0)
+    # contacts with the walls once they land: up to 5 % of the radius
+    tol = (1e-9 if free else 0.05) * r.max()
+    if lo.min() < -tol or np.any(hi > np.array([0.05, 0.05, 0.09]) + tol):
+        fail(f"particles outside the box at {t}: {lo} {hi}")
+    if free:
+        # the particles that never touched anything (no spin, no sideways velocity; an
+        # early particle can catch up with a later one below it)
+        k = c["id"] - c["id"][0]
+        alone = (np.abs(c["omega"]).max(axis=1) == 0) & (np.abs(c["U"][:, :2]).max(axis=1) == 0)
+        want_U = np.array([U0 + np.array([0, 0, g]) * (float(t) - tk[int(i)]) for i in k])
+        err = np.abs(c["U"] - want_U)[alone].max()
+        print(f"   free fall ({alone.sum()} of {n} untouched): max |U - (U0 + g (t - t_k))| = {err:.3e} m/s")
+        if err > 1e-9 or alone.sum() < 0.8 * n:
+            fail(f"free fall velocity off by {err} at {t} ({alone.sum()} untouched)")
+    elif float(t) == 0.1 and c["x"][:, 2].min() > 0.01:
+        fail("no particle reached the floor by 0.1")
+
+ref = cloud(serial, "0.1")
+for other in sys.argv[2:]:
+    c = cloud(other, "0.1")
+    same = c is not None and np.array_equal(ref["id"], c["id"]) and all(np.array_equal(ref[f], c[f]) for f in fields)
+    print(f"{other.rsplit('/', 1)[-1]} vs serial at 0.1: {'bitwise equal' if same else 'DIFFERENT'}")
+    if not same:
+        if c is not None and len(c["id"]) == len(ref["id"]):
+            print("   max |dx|", np.abs(c["x"] - ref["x"]).max())
+        fail(f"{other} differs from the serial run")
+    s1 = open(f"{serial}/0.1/uniform/demInjection").read().split("\n", 8)[-1]
+    s2 = open(f"{other}/0.1/uniform/demInjection").read().split("\n", 8)[-1]
+    if re.sub(r"\s+", " ", s1) != re.sub(r"\s+", " ", s2):
+        fail(f"injection state at 0.1 differs in {other}")
+print("PASS" if ok else "FAIL")
+sys.exit(0 if ok else 1)
+PY
+
+[ "$np" -gt 1 ] && exit 0
+
+# Bad input: FatalIOError naming constant/demCloudProperties and the keyword
+refuse() {
+    local what=$1 pattern=$2 edit=$3
+    local d="$work/bad-$what"
+    rm -rf "$d"
+    prepare "$d" 0.02 1
+    sed -i "$edit" "$d/constant/demCloudProperties"
+    if (cd "$d" && demParticleFoam > log.demParticleFoam 2>&1); then
+        echo "FAIL: $what was accepted"; exit 1
+    fi
+    grep -q "constant/demCloudProperties" "$d/log.demParticleFoam" \
+        || { echo "FAIL: $what: the error does not name the file"; tail -20 "$d/log.demParticleFoam"; exit 1; }
+    grep -q -- "$pattern" "$d/log.demParticleFoam" \
+        || { echo "FAIL: $what: no '$pattern' in the error"; tail -20 "$d/log.demParticleFoam"; exit 1; }
+    echo "refused $what: $(grep -m1 -- "$pattern" "$d/log.demParticleFoam")"
+}
+refuse negativeRate "Keyword 'rate' = -5 is out of range: allowed range (0, inf)" \
+    's/^    rate        2000;/    rate        -5;/'
+refuse endBeforeStart "Keyword 'end' = 0.005.* is out of range: allowed range (0.01, inf)" \
+    's/^    end         0.08;/    end         0.005;/'
+refuse unknownSpecies "Unknown species 'B7' in the injection 'species'; allowed (defined in 'species'): N3 A3" \
+    's/{ N3 0.5; A3 0.5; }/{ N3 0.5; B7 0.5; }/'
+refuse regionOutsideMesh "The injection 'region' is not inside the mesh" \
+    's/max     (0.045 0.045 0.085);/max     (0.045 0.045 0.12);/'
+refuse unknownKeyword "unknown keyword 'rat' (did you mean 'rate'?)" \
+    's/^    rate        2000;/    rate        2000;\n    rat         3;/'
+refuse missingRate "Entry 'rate' not found" \
+    's/^    rate        2000;//'
+echo PASS
