@@ -11,6 +11,7 @@
 #   - restart: 0 -> 0.1 equals 0 -> 0.04, 0.04 -> 0.1 bit for bit (all fields and the
 #     injection state);
 #   - with N > 1: the same on N processors, and equal to the serial run bit for bit;
+#   - demPimpleFoam (two-way coupled) injects with the same counts;
 #   - bad input: a negative rate, end <= start, an unknown species, a region outside
 #     the mesh and an unknown keyword are refused naming the file and the keyword.
 #   rateInjection.sh [N]
@@ -161,6 +162,32 @@ sys.exit(0 if ok else 1)
 PY
 
 [ "$np" -gt 1 ] && exit 0
+
+# demPimpleFoam (two-way coupled, water): particles injected into the settling box from an
+# empty start; the counts at the writes follow the rate
+p="$work/pimple"
+cp -r "$DEM_PROJECT_DIR/tests/cases/settlingBox" "$p"
+sed -i 's/^    mode            oneWay;/    mode            twoWay;/' "$p/constant/demCloudProperties"
+cat >> "$p/constant/demCloudProperties" <<'EOF'
+injection
+{
+    region { type box; min (0.002 0.040 0.002); max (0.018 0.056 0.018); }
+    species { S 1; }
+    rate 20000; start 0.002; end 0.012;
+    velocity (0 -0.05 0);
+    seed 3;
+}
+EOF
+sed -i 's/^endTime .*/endTime         0.02;/; s/^writeInterval .*/writeInterval   0.01;/' "$p/system/controlDict"
+runIn "$p" blockMesh
+runIn "$p" demPimpleFoam
+for w in "160 of 160 requested (0 failed) by t = 0.01" "200 of 200 requested (0 failed) by t = 0.02"; do
+    grep -q "injection inserted $w" "$p/log.demPimpleFoam" \
+        || { echo "FAIL: demPimpleFoam: no 'inserted $w'"; exit 1; }
+done
+n=$("$DEM_PYTHON" -c "import sys; sys.path.insert(0, '$DEM_PROJECT_DIR/tests/tools'); from foamFieldIO import read_cloud_field; print(len(read_cloud_field('$p/0.02/lagrangian/demCloud/origId')))")
+[ "$n" = 200 ] || { echo "FAIL: demPimpleFoam: $n particles at 0.02, expected 200"; exit 1; }
+echo "demPimpleFoam: 160 particles at 0.01, 200 at 0.02"
 
 # Bad input: FatalIOError naming constant/demCloudProperties and the keyword
 refuse() {
