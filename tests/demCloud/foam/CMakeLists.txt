@@ -60,8 +60,12 @@ set_tests_properties(demCloudIO.binaryOutput PROPERTIES LABELS case TIMEOUT 300)
 add_test(NAME demInsertParticles.fromFilesAndCases COMMAND bash "${dir}/insertion/fileInsertion.sh")
 set_tests_properties(demInsertParticles.fromFilesAndCases PROPERTIES LABELS case TIMEOUT 300)
 # Rate-based injection during the run (issue 16): counts, overlaps, free fall, restart and the
-# refusals; serial and on 2 processors (bitwise equal to the serial run)
+# refusals; serial and on 2 and 4 processors (bitwise equal to the serial run)
 add_test(NAME demParticleFoam.rateInjection COMMAND bash "${dir}/insertion/rateInjection.sh")
 set_tests_properties(demParticleFoam.rateInjection PROPERTIES LABELS case TIMEOUT 600)
-add_test(NAME demParticleFoam.rateInjection.np2 COMMAND bash "${dir}/insertion/rateInjection.sh" 2)
-set_tests_properties(demParticleFoam.rateInjection.np2 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
+foreach(np 2 4)
+    add_test(NAME demParticleFoam.rateInjection.np${np}
+        COMMAND bash "${dir}/insertion/rateInjection.sh" ${np})
+    set_tests_properties(demParticleFoam.rateInjection.np${np}
+        PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
+endforeach()

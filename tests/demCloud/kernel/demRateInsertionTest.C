@@ -231,6 +231,45 @@ TEST(DemRateInsertion, BitwiseDeterministicAndIndependentOfTheEventSplit)
 }
 
 
+TEST(DemRateInsertion, MarkingTheFirstAttemptsFirstGivesTheSameChoice)
+{
+    // what a parallel event does: mark the first attempts, choose, mark the
+    // rest from where the choice stopped, choose again
+    const demSpeciesTable table = twoSpecies();
+    rateInsertionSettings set = boxSettings();
+    set.region.hi = vec3(0.03, 0.03, 0.03);
+    set.rate = 5000;
+    set.maxAttempts = 8;
+    demRateInsertion ins(set, table);
+    demSystem s(table, gravitySettings());
+    s.walls().addPlane(vec3(0, 0, 0.004), vec3(0, 0, 1), 0);
+    const std::vector<insertionCandidate> c = ins.candidates(0, 300);
+    std::vector<unsigned char> all;
+    demRateInsertion::markBlocked(s, c, all);
+    long failedAll = 0;
+    std::size_t stop = 0;
+    const auto reference = demRateInsertion::choose(c, all, s.settings().periodic, failedAll, stop);
+    EXPECT_EQ(stop, c.size());
+    EXPECT_GT(failedAll, 0);
+
+    std::vector<unsigned char> lazy(c.size(), demRateInsertion::unknown);
+    for (std::size_t n = 0; n < c.size(); ++n)
+    {
+        if (c[n].attempt == 0) lazy[n] = all[n];
+    }
+    long failed = 0;
+    auto partial = demRateInsertion::choose(c, lazy, s.settings().periodic, failed, stop);
+    ASSERT_LT(stop, c.size());
+    EXPECT_LT(partial.size(), reference.size());
+    for (std::size_t n = 0; n < partial.size(); ++n) EXPECT_EQ(partial[n], reference[n]);
+    for (std::size_t n = stop; n < c.size(); ++n) lazy[n] = all[n];
+    const auto chosen = demRateInsertion::choose(c, lazy, s.settings().periodic, failed, stop);
+    EXPECT_EQ(stop, c.size());
+    EXPECT_EQ(chosen, reference);
+    EXPECT_EQ(failed, failedAll);
+}
+
+
 TEST(DemRateInsertion, SpeciesFollowTheirNumberFractions)
 {
     const demSpeciesTable table = twoSpecies();

@@ -298,29 +298,63 @@ void Foam::demRateInjection::inject
     if (last == first) return;
 
     const std::vector<dem::insertionCandidate> c = ins.candidates(first, last);
-    std::vector<unsigned char> blocked;
-    dem::demRateInsertion::markBlocked(s, c, blocked);
+    std::vector<unsigned char> blocked(c.size(), dem::demRateInsertion::unknown);
 
-    // per candidate: blocked here, else the points found in the local cells
-    labelList code(c.size(), Zero);
-    forAll(code, n)
+    // Mark the candidates idx: blocked by a particle or a wall here, else the
+    // points found in the local cells; one reduction over the processors
+    auto mark = [&](const std::vector<std::size_t>& idx)
     {
-        code[n] = blocked[n] ? blockedBit : foundPoints(c[n].x, 0.5*c[n].d);
-    }
-    if (Pstream::parRun())
-    {
-        Pstream::listCombineGather(code, bitOrEqOp<label>());
-        Pstream::listCombineScatter(code);
-    }
-    forAll(code, n)
-    {
-        blocked[n] = (code[n] & blockedBit) || (code[n] & allFound) != allFound;
-    }
+        std::vector<dem::insertionCandidate> sub(idx.size());
+        for (std::size_t j = 0; j < idx.size(); ++j) sub[j] = c[idx[j]];
+        std::vector<unsigned char> local;
+        dem::demRateInsertion::markBlocked(s, sub, local);
+        labelList code(sub.size(), Zero);
+        forAll(code, j)
+        {
+            const dem::insertionCandidate& q = sub[std::size_t(j)];
+            code[j] = local[std::size_t(j)] ? blockedBit : foundPoints(q.x, 0.5*q.d);
+        }
+        if (Pstream::parRun())
+        {
+            Pstream::listCombineGather(code, bitOrEqOp<label>());
+            Pstream::listCombineScatter(code);
+        }
+        forAll(code, j)
+        {
+            blocked[idx[std::size_t(j)]] =
+                (code[j] & blockedBit) || (code[j] & allFound) != allFound ? 1 : 0;
+        }
+    };
 
+    // the first attempts of all, then (rarely) every other attempt of the
+    // requests from the first one that needs them: the same choice as with
+    // every candidate marked, at a twentieth of the cost
     dem::demRateInsertion::eventResult r;
     r.requested = last - first;
-    const std::vector<std::size_t> chosen =
-        dem::demRateInsertion::choose(c, blocked, s.settings().periodic, r.failed);
+    std::vector<std::size_t> idx;
+    for (std::size_t n = 0; n < c.size(); ++n)
+    {
+        if (c[n].attempt == 0) idx.push_back(n);
+    }
+    mark(idx);
+    std::size_t stop = 0;
+    std::vector<std::size_t> chosen = dem::demRateInsertion::choose
+    (
+        c, blocked, s.settings().periodic, r.failed, stop
+    );
+    if (stop < c.size())
+    {
+        idx.clear();
+        for (std::size_t n = stop; n < c.size(); ++n)
+        {
+            if (blocked[n] == dem::demRateInsertion::unknown) idx.push_back(n);
+        }
+        mark(idx);
+        chosen = dem::demRateInsertion::choose
+        (
+            c, blocked, s.settings().periodic, r.failed, stop
+        );
+    }
     r.inserted = long(chosen.size());
 
     // the owner: the lowest processor whose cells hold the centre

@@ -425,11 +425,13 @@ std::vector<std::size_t> Foam::dem::demRateInsertion::choose
     const std::vector<insertionCandidate>& c,
     const std::vector<unsigned char>& blocked,
     const demPeriodicBox& periodic,
-    long& nFailed
+    long& nFailed,
+    std::size_t& stop
 )
 {
     std::vector<std::size_t> chosen;
     nFailed = 0;
+    stop = c.size();
     double rMax = 0;
     for (const insertionCandidate& q : c) rMax = std::max(rMax, 0.5*q.d);
     // the chosen spheres on a grid (periodic: checked directly, few)
@@ -438,10 +440,16 @@ std::vector<std::size_t> Foam::dem::demRateInsertion::choose
     while (n < c.size())
     {
         const long k = c[n].index;
+        const std::size_t begin = n;
         bool placed = false;
         for (; n < c.size() && c[n].index == k; ++n)
         {
-            if (placed || blocked[n]) continue;
+            if (placed || blocked[n] == 1) continue;
+            if (blocked[n] == unknown)
+            {
+                stop = begin;
+                return chosen;
+            }
             const vec3& x = c[n].x;
             const double r = 0.5*c[n].d;
             auto overlaps = [&](std::size_t m)
@@ -512,7 +520,9 @@ Foam::dem::demRateInsertion::eventResult Foam::dem::demRateInsertion::insertDue
     const std::vector<insertionCandidate> c = candidates(processed_, last);
     std::vector<unsigned char> blocked;
     markBlocked(s, c, blocked);
-    const std::vector<std::size_t> chosen = choose(c, blocked, s.settings().periodic, e.failed);
+    std::size_t stop = 0;
+    const std::vector<std::size_t> chosen =
+        choose(c, blocked, s.settings().periodic, e.failed, stop);
     for (const std::size_t n : chosen) add(s, c[n]);
     e.inserted = long(chosen.size());
     record(e);

@@ -26,7 +26,8 @@ Description
       candidates()  every attempt of every request of the event, in order;
       markBlocked() which of them overlap the system's particles (own and
                     ghosts, periodic images) or its walls (each processor
-                    marks against its own; the union is the answer);
+                    marks against its own; the union is the answer); the
+                    first attempts first, the others only where needed;
       choose()      per request in order, the first attempt that is not
                     blocked and does not overlap a particle chosen before
                     it in this event; a request with none is counted as
@@ -150,15 +151,24 @@ public:
         std::vector<unsigned char>& blocked
     );
 
+    //- blocked[] of a candidate not yet marked (choose stops there)
+    static constexpr unsigned char unknown = 2;
+
     //- Per request, the first attempt neither blocked nor overlapping a
     //  candidate chosen before it (the nearest periodic image); the indices
-    //  into c, in request order; nFailed: the requests with none
+    //  into c, in request order; nFailed: the requests with none. It stops
+    //  at the first request that needs a candidate whose mark is 'unknown':
+    //  stop is the index of that request's first candidate (c.size() when
+    //  every request is decided), the result holds the requests before it.
+    //  So a caller can mark the first attempts only, and the rest from stop
+    //  on if needed: the choice is the same as with every mark known.
     static std::vector<std::size_t> choose
     (
         const std::vector<insertionCandidate>& c,
         const std::vector<unsigned char>& blocked,
         const demPeriodicBox& periodic,
-        long& nFailed
+        long& nFailed,
+        std::size_t& stop
     );
 
     //- The id of request k

@@ -10,7 +10,8 @@
 #     of the time step in which particle k became due (to 1e-9 m/s);
 #   - restart: 0 -> 0.1 equals 0 -> 0.04, 0.04 -> 0.1 bit for bit (all fields and the
 #     injection state);
-#   - with N > 1: the same on N processors, and equal to the serial run bit for bit;
+#   - with N > 1: the same on N processors (N = 4: split 2 x 2, the region over the
+#     corner where the four meet), and equal to the serial run bit for bit;
 #   - demPimpleFoam (two-way coupled) injects with the same counts;
 #   - bad input: a negative rate, end <= start, an unknown species, a region outside
 #     the mesh and an unknown keyword are refused naming the file and the keyword.
@@ -50,7 +51,9 @@ prepare() {
     printf '%s\n' "$injectionDict" >> "$d/constant/demCloudProperties"
     # gravity along the tall side of the box
     sed -i 's/^value .*/value           (0 0 -9.81);/' "$d/constant/g"
-    sed -i "s/^numberOfSubdomains .*/numberOfSubdomains $n;/; s/n           (2 2 1);/n           ($n 1 1);/" \
+    # 2: slabs across x; 4: the fixture's (2 2 1), a corner where four processors meet
+    local split="($n 1 1)"; [ "$n" = 4 ] && split="(2 2 1)"
+    sed -i "s/^numberOfSubdomains .*/numberOfSubdomains $n;/; s/n           (2 2 1);/n           $split;/" \
         "$d/system/decomposeParDict"
     runIn "$d" blockMesh
     [ "$n" -gt 1 ] && runIn "$d" decomposePar
