@@ -49,8 +49,10 @@ Description
     times, on a restart or on the decomposition. In parallel every processor
     draws the same candidates, marks those that overlap its own particles,
     ghosts and walls or whose points it does not find in its cells, one
-    reduction (bitwise or) combines the marks, the choice among the free
-    ones is made identically on every processor, and the processor whose
+    reduction (bitwise or) combines the marks (the first attempts of the
+    step's particles first; the other attempts, from the first particle that
+    needs them on, in a second round only if one does), the choice among the
+    free ones is made identically on every processor, and the processor whose
     cells hold the centre (the lowest one of a shared face: a second, small
     reduction) adds the particle. The ghost halo is at least the largest
     diameter plus the skin, so the owner of a centre sees every particle

@@ -12,6 +12,8 @@
 #     injection state);
 #   - with N > 1: the same on N processors (N = 4: split 2 x 2, the region over the
 #     corner where the four meet), and equal to the serial run bit for bit;
+#   - a region too small for the rate: failed placements counted and logged, the
+#     written count is the inserted one (and serial = N processors bit for bit);
 #   - demPimpleFoam (two-way coupled) injects with the same counts;
 #   - bad input: a negative rate, end <= start, an unknown species, a region outside
 #     the mesh and an unknown keyword are refused naming the file and the keyword.
@@ -160,6 +162,50 @@ for other in sys.argv[2:]:
     s2 = open(f"{other}/0.1/uniform/demInjection").read().split("\n", 8)[-1]
     if re.sub(r"\s+", " ", s1) != re.sub(r"\s+", " ", s2):
         fail(f"injection state at 0.1 differs in {other}")
+print("PASS" if ok else "FAIL")
+sys.exit(0 if ok else 1)
+PY
+
+# A region too small for the rate: placements fail, are counted and reported, and the
+# particles inserted are written (serial, and on N processors bit for bit the same)
+dense() {
+    local d=$1 n=$2
+    prepare "$d" 0.02 "$n"
+    sed -i 's/min     (0.005 0.005 0.05);/min     (0.015 0.015 0.055);/;
+            s/max     (0.045 0.045 0.085);/max     (0.035 0.035 0.07);/;
+            s/^    rate        2000;/    rate        20000;/' "$d/constant/demCloudProperties"
+    runOn "$d" "$n" demParticleFoam
+    [ "$n" -gt 1 ] && runIn "$d" reconstructPar
+    return 0
+}
+dense "$work/dense" 1
+[ "$np" -gt 1 ] && dense "$work/denseParallel" "$np"
+"$DEM_PYTHON" - "$work/dense" $([ "$np" -gt 1 ] && echo "$work/denseParallel") <<'PY'
+import sys, os, re
+sys.path.insert(0, os.path.join(os.environ["DEM_PROJECT_DIR"], "tests", "tools"))
+import numpy as np
+from foamFieldIO import read_cloud_field
+ok = True
+def fields(case):
+    d = f"{case}/0.02/lagrangian/demCloud"
+    key = read_cloud_field(f"{d}/origProcId").astype(np.int64) * 2**32 + read_cloud_field(f"{d}/origId").astype(np.int64)
+    o = np.argsort(key)
+    return [key[o]] + [read_cloud_field(f"{d}/{f}")[o] for f in ("x", "U", "d")]
+for case in sys.argv[1:]:
+    log = open(f"{case}/log.demParticleFoam").read()
+    m = re.findall(r"injection inserted (\d+) of (\d+) requested \((\d+) failed, (\d+) since the last write", log)
+    if not m:
+        print(f"FAIL: {case}: no log line with failed placements"); ok = False; continue
+    ins, req, failed, since = map(int, m[-1])
+    n = len(fields(case)[0])
+    print(f"{case.rsplit('/', 1)[-1]}: inserted {ins} of {req}, {failed} failed; {n} particles written")
+    if req != 200 or ins + failed != req or failed == 0 or n != ins:
+        print("FAIL: counts"); ok = False
+if len(sys.argv) > 2:
+    a, b = fields(sys.argv[1]), fields(sys.argv[2])
+    same = len(a[0]) == len(b[0]) and all(np.array_equal(x, y) for x, y in zip(a, b))
+    print("dense: parallel vs serial", "bitwise equal" if same else "DIFFERENT")
+    ok = ok and same
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
 PY
