@@ -7,6 +7,7 @@
 #include "OSspecific.H"
 
 #include <cstdlib>
+#include <string>
 
 using namespace Foam;
 
@@ -85,8 +86,16 @@ TEST(demSnapshotWriter, writesVtpFilesAndACollection)
 
     if (!haveParaView())
     {
-        GTEST_SKIP() << "pvpython or xvfb-run missing (apt-get install python3-paraview xvfb): "
-                        "ParaView read-back not checked";
+        // a failure, not a skip (CTest counts a skipped GoogleTest as passed); a
+        // machine without ParaView may ask for the skip
+        const char* allow = std::getenv("DEM_ALLOW_SKIP");
+        if (allow && std::string(allow) == "1")
+        {
+            GTEST_SKIP() << "pvpython or xvfb-run missing: ParaView read-back not checked";
+        }
+        FAIL() << "pvpython or xvfb-run missing (apt-get install python3-paraview xvfb; "
+                  "etc/scripts/installPrerequisites installs them): ParaView read-back "
+                  "not checked (DEM_ALLOW_SKIP=1 skips it instead)";
     }
     std::ofstream(dir/"check.py")
         << "from paraview.simple import *\n"

@@ -3,7 +3,8 @@
 # is read by ParaView's built-in OpenFOAMReader (case.foam, MeshRegions lagrangian/demCloud) with
 # all 300 particles and the fields d, U, speciesId, origId; the snapshots of demCloudSnapshots,
 # serial and on 2 processors (.pvtp pieces), read back with the same 300 particle ids.
-# Exit 77 (CTest: skipped) when pvpython or xvfb-run is missing (after the file checks).
+# Fails when pvpython or xvfb-run is missing (after the file checks); exit 77 (CTest:
+# skipped) instead with DEM_ALLOW_SKIP=1.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 . "$here/../../../etc/bashrc"
@@ -34,9 +35,12 @@ count() { grep -ho 'NumberOfPoints="[0-9]*"' "$@" | grep -o '[0-9]*' | awk '{s +
 echo "snapshot files: serial 300 particles, parallel 2 pieces with 300 particles"
 
 if [ "$haveParaView" = 0 ]; then
-    echo "SKIP: pvpython or xvfb-run missing (apt-get install python3-paraview xvfb;"
-    echo "      etc/scripts/installPrerequisites installs them): ParaView reading not checked"
-    exit 77
+    echo "pvpython or xvfb-run missing (apt-get install python3-paraview xvfb;"
+    echo "etc/scripts/installPrerequisites installs them): ParaView reading not checked"
+    # a failure, not a skip: CTest would report a skipped test among the passed ones
+    [ "${DEM_ALLOW_SKIP:-0}" = 1 ] && { echo "SKIP (DEM_ALLOW_SKIP=1)"; exit 77; }
+    echo "FAIL (DEM_ALLOW_SKIP=1 turns this into a skip on a machine without ParaView)"
+    exit 1
 fi
 
 cat > "$work/check.py" <<'PY'
