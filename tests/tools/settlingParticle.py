@@ -22,7 +22,7 @@ m = rp * V
 cellVolume = 0.005**3          # the particle's cell in settlingBox (DiFelice's alpha)
 
 # the case test's tolerances
-tolTerminal, tolTransient = 1e-4, 6e-3
+tolTerminal, tolTransient = 1e-8, 6e-3    # measured: 2.8e-9 and 3.9e-3 (docs/coupling.md)
 
 
 def beta(v, model):

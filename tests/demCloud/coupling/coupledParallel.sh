@@ -4,7 +4,7 @@
 # boundaries (the box is cut at mid-height, so particles migrate within fluid steps and
 # their contacts cross the cut). Serial and N-processor runs must agree: the fluid's
 # parallel sums differ from the serial ones at round-off only, so particle positions and
-# liquid velocities must agree to 1e-9 (a particle that lost its drag for one fluid step
+# liquid velocities must agree to 1e-12 (a particle that lost its drag for one fluid step
 # after a migration would be off by about 1e-6 m, a ghost without its drag in the
 # dashpot prediction by more than 1e-9).
 # With N = restart: a serial run stopped at 0.015 s and restarted must end bit for bit
@@ -129,7 +129,7 @@ restart = sys.argv[3].startswith("restart")
 what = f"uninterrupted vs restarted ({sys.argv[3]})" if restart else f"serial vs {sys.argv[3]} processors"
 print(f"{what} ({sys.argv[4]} kernel): max |dx| = {dx:.2e} m, |dv| = {dv:.2e} m/s, "
       f"|dU| = {dU:.2e} m/s, |d alphac| = {da:.2e}")
-tol = 0.0 if restart else 1e-9    # a restart is exact
+tol = 0.0 if restart else 1e-12    # a restart is exact; round-off of the parallel sums: ≤ 2e-13 measured
 ok = crossed > 0 and max(dx, dv, dU, da) <= tol and np.abs(U_s).max() > 1e-6
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
