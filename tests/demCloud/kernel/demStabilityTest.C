@@ -148,7 +148,13 @@ TEST(DemStability, BadInitialOverlapIsRefusedSmallOneIsBounded)
         for (int k = 0; k < 2000; ++k) sys.step();
         // released elastic energy bounds the speed: v <= delta sqrt(k/m)
         const double m = 2500*M_PI*1e-6/6;
-        EXPECT_LE(sys.particles().v[0].norm(), 1e-4*std::sqrt(1e5/m)*1.001);
+        const double vMax = 1e-4*std::sqrt(1e5/m);
+        EXPECT_LE(sys.particles().v[0].norm(), vMax*1.001);
+        // and the wall did push it out: off the wall, moving away along the normal
+        // with a good part of that speed (e = 0.5 damps the release)
+        EXPECT_GT(sys.particles().x[0][2], 0.005);
+        EXPECT_GT(sys.particles().v[0][2], 0.3*vMax);
+        EXPECT_NEAR(sys.particles().v[0][0], 0.0, 1e-12*vMax);
     }
 }
 
@@ -225,6 +231,22 @@ TEST(DemStability, DensityRatio1To1000)
     EXPECT_GT(maxWall, 1.5*sWall);
     EXPECT_LT(maxPair, 2.02*sPair);
     EXPECT_GT(P.x[1][2], P.x[0][2]);
+    // Not merely bounded: the stack oscillates about its static equilibrium.
+    // The heavy-on-light contact is damped through m* ~ m_light, so it decays
+    // over seconds; over whole periods of the heavy particle's oscillation
+    // (T = 2 pi sqrt(m_h/k), both springs in series) the mean overlaps are the
+    // static ones, (m_h + m_l) g/k at the floor and m_h g/k between the two.
+    const double T = 2*M_PI*std::sqrt(mh*(1/1e4 + 1/1e4));
+    const int nT = int(std::lround(10*T/sys.timeStep()));
+    double meanWall = 0, meanPair = 0;
+    for (int k = 0; k < nT; ++k)
+    {
+        sys.step();
+        meanWall += (0.005 - P.x[0][2])/nT;
+        meanPair += (0.01 - (P.x[1][2] - P.x[0][2]))/nT;
+    }
+    EXPECT_NEAR(meanWall, sWall, 0.02*sWall);
+    EXPECT_NEAR(meanPair, sPair, 0.02*sPair);
 }
 
 TEST(DemStability, ZeroFrictionAndFrictionOne)
