@@ -178,6 +178,39 @@ settings readSettings
     const fvMesh& mesh
 )
 {
+    // every keyword is read below (a misspelt one would silently take a
+    // default); the run-time functionObject's dictionary also holds the
+    // functionObject's own controls
+    checkDemKeywords
+    (
+        dict,
+        {
+            "cloudName", "axis", "nAxialBins", "nRadialBins", "sampling",
+            "endZones", "crossSection", "bed",
+            "type", "libs", "enabled", "log", "region", "writeControl",
+            "writeInterval", "executeControl", "executeInterval", "timeStart",
+            "timeEnd"
+        },
+        "demMixingAnalysis", true
+    );
+    const std::vector<std::pair<const char*, wordList>> subKeys
+    {
+        {"axis", {"origin", "direction", "azimuthReference", "length", "radius"}},
+        {"sampling", {"type", "nAxial", "nRadial", "nAzimuthal", "min", "max", "n",
+                      "minParticlesPerSample"}},
+        {"endZones", {"width"}},
+        {"crossSection", {"up", "rising", "nSectors"}},
+        {"bed", {"enabled", "up", "topLayerPercentile", "surface",
+                 "surfacePercentile", "largeSpecies"}}
+    };
+    for (const auto& sk : subKeys)
+    {
+        if (const dictionary* d = dict.findDict(sk.first))
+        {
+            checkDemKeywords(*d, sk.second, word("demMixingAnalysis ") + sk.first, false);
+        }
+    }
+
     settings s;
     s.cloudName = dict.getOrDefault<word>
     (

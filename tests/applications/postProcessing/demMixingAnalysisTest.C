@@ -272,6 +272,11 @@ TEST(demMixingAnalysis, badDictionariesAreRefusedByKeyword)
         {"$a crossSection { up (0 1 0); rising (0 -2 0); }", "'rising' (0 -2 0) must have a part normal"},
         {"$a crossSection { up (0 0 1); rising (1 0 0); }", "'up' (0 0 1) is along the axis"},
         {"$a crossSection { rising (1 0 0); nSectors 1; }", "'nSectors' must be an integer >= 2"},
+        // misspelt keywords are refused with the closest valid one, not defaulted
+        {"s/nRadialBins/nRadialBin/", "unknown keyword 'nRadialBin' (did you mean 'nRadialBins'?)"},
+        {"$a endZone { width 0.005; }", "unknown keyword 'endZone' (did you mean 'endZones'?)"},
+        {"$a crossSection { rising (1 0 0); nSector 8; }", "unknown keyword 'nSector' (did you mean 'nSectors'?)"},
+        {"s/topLayerPercentile  80/topLayerPercentil 80/", "unknown keyword 'topLayerPercentil'"},
     };
     for (const auto& b : bad)
     {

@@ -158,3 +158,28 @@ TEST(demPathlines, unknownSchemeIsRefused)
     const std::string log = demTest::readFile(c.dir() + "/log.demPathlines");
     EXPECT_NE(log.find("Unknown 'scheme' Euler"), std::string::npos) << log;
 }
+
+
+TEST(demPathlines, misspeltKeywordsAreRefused)
+{
+    demTest::foamCase c("demAnalysisBox");
+    ASSERT_EQ(c.run("blockMesh"), 0);
+    const struct { const char* body; const char* message; } bad[] =
+    {
+        {"grid { n (4 4 4); }\nseeding { type cells; }\nmaxStep 100;\n",
+         "unknown keyword 'maxStep' (did you mean 'maxSteps'?)"},
+        {"grid { n (4 4 4); mx (1 1 1); }\nseeding { type cells; }\n",
+         "demPathlines grid: unknown keyword 'mx' (did you mean 'max'?)"},
+        {"grid { n (4 4 4); }\nseeding { type cells; strid 2; }\n",
+         "demPathlines seeding: unknown keyword 'strid' (did you mean 'stride'?)"},
+    };
+    for (const auto& b : bad)
+    {
+        std::ofstream(c.dir() + "/system/demPathlinesDict")
+            << "FoamFile { version 2.0; format ascii; class dictionary; object demPathlinesDict; }\n"
+            << b.body;
+        EXPECT_NE(c.run("demPathlines"), 0) << b.body;
+        const std::string log = demTest::readFile(c.dir() + "/log.demPathlines");
+        EXPECT_NE(log.find(b.message), std::string::npos) << log;
+    }
+}

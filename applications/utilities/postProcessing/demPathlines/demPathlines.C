@@ -287,6 +287,26 @@ int main(int argc, char *argv[])
     wordList names(nSp);
     for (label k = 0; k < nSp; ++k) names[k] = word(speciesParams[k].name);
 
+    // every keyword is read below: a misspelt one is refused, not defaulted
+    checkDemKeywords
+    (
+        dict,
+        {"cloudName", "grid", "minSamples", "scheme", "stepFraction", "maxSteps",
+         "maxTime", "stopSpeed", "seeding"},
+        "demPathlines", true
+    );
+    if (dict.isDict("grid"))
+    {
+        checkDemKeywords(dict.subDict("grid"), {"min", "max", "n"}, "demPathlines grid", false);
+    }
+    if (dict.isDict("seeding"))
+    {
+        checkDemKeywords
+        (
+            dict.subDict("seeding"), {"type", "points", "stride"}, "demPathlines seeding", false
+        );
+    }
+
     const word cloudName = dict.getOrDefault<word>
     (
         "cloudName", cloudDict.getOrDefault<word>("cloudName", "demCloud")
