@@ -109,6 +109,41 @@ TEST(bfcBadInput, missingPatch)
 }
 
 
+TEST(bfcBadInput, misspeltKeywordsAreRefused)
+{
+    // top level: a near-miss of a keyword is refused, a macro of the user's
+    // (a word like no keyword) is not
+    std::string msg = generate(bfcTest::twoBoxes
+    (
+        "left  { vertices (0 1 2 3 6 7 8 9); cells (4 4 4); }\n"
+        "right { vertices (1 4 5 2 7 10 11 8); cells (4 4 4); }\n",
+        allWalls, "convertToMeter 0.001;\nnCellsAlongTheAxis 36;\n"
+    ));
+    EXPECT_HAS(msg, "unknown keyword 'convertToMeter' (did you mean 'convertToMeters'?)");
+    EXPECT_EQ(generate(bfcTest::twoBoxes
+    (
+        "left  { vertices (0 1 2 3 6 7 8 9); cells (4 4 4); }\n"
+        "right { vertices (1 4 5 2 7 10 11 8); cells (4 4 4); }\n",
+        allWalls, "nCellsAlongTheAxis 36;\n"
+    )), "");
+    // a block and the elliptic settings take only their own keywords
+    msg = generate(bfcTest::twoBoxes
+    (
+        "left  { vertices (0 1 2 3 6 7 8 9); cells (4 4 4); gradng (1 1 1); }\n"
+        "right { vertices (1 4 5 2 7 10 11 8); cells (4 4 4); }\n",
+        allWalls
+    ));
+    EXPECT_HAS(msg, "block left: unknown keyword 'gradng' (did you mean 'grading'?)");
+    msg = generate(bfcTest::twoBoxes
+    (
+        "left  { vertices (0 1 2 3 6 7 8 9); cells (4 4 4); }\n"
+        "right { vertices (1 4 5 2 7 10 11 8); cells (4 4 4); }\n",
+        allWalls, "elliptic { maxIters 10; }\n"
+    ));
+    EXPECT_HAS(msg, "elliptic: unknown keyword 'maxIters' (did you mean 'maxIter'?)");
+}
+
+
 TEST(bfcBadInput, nonMatchingSharedFace)
 {
     // 'right' uses its own copies (12..15) of the shared vertices

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "bfcBlock.H"
+#include "demKeywordCheck.H"
 #include "unitConversion.H"
 
 const Foam::FixedList<Foam::word, 6> Foam::bfc::block::faceNames
@@ -64,6 +65,11 @@ Foam::bfc::block::block
     )),
     subDomains_(1, 0)
 {
+    checkDemKeywords
+    (
+        dict, {"vertices", "cells", "grading", "attraction", "subDomain"},
+        "bfcMeshDict block " + name_, false
+    );
     forAll(vertices_, c)
     {
         if (vertices_[c] < 0 || vertices_[c] >= vertices.size())

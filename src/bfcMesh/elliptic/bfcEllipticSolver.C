@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "bfcEllipticSolver.H"
+#include "demKeywordCheck.H"
 #include "bfcCubicSpline.H"
 #include "bfcControlFunctions.H"
 #include "bfcQuality.H"
@@ -172,6 +173,13 @@ Foam::bfc::ellipticSolver::settings::settings(const dictionary& dict)
     reportInterval(max(dict.getOrDefault<label>("reportInterval", 1), 1)),
     moveBlockEdges(dict.getOrDefault<bool>("moveBlockEdges", false))
 {
+    checkDemKeywords
+    (
+        dict,
+        {"maxIter", "tolerance", "relTol", "relaxation", "divergenceFactor",
+         "reportInterval", "moveBlockEdges", "controlFunctions"},
+        "bfcMeshDict elliptic", false
+    );
     const word cf(dict.getOrDefault<word>("controlFunctions", "boundary"));
     if (cf == "none")
     {

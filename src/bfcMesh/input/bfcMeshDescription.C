@@ -5,6 +5,7 @@
 
 #include "bfcMeshDescription.H"
 #include "HashSet.H"
+#include "demKeywordCheck.H"
 
 Foam::bfc::meshDescription::meshDescription(const dictionary& dict)
 :
@@ -12,6 +13,14 @@ Foam::bfc::meshDescription::meshDescription(const dictionary& dict)
     scale_(dict.getOrDefault<scalar>("convertToMeters", 1)),
     vertices_(dict.get<pointField>("vertices"))
 {
+    // the top level also holds the user's macros (n, nr, nz): only entries
+    // that resemble a keyword without being one are refused
+    checkDemKeywordTypos
+    (
+        dict,
+        {"convertToMeters", "vertices", "blocks", "edges", "surfaces", "patches", "elliptic"},
+        "bfcMeshDict"
+    );
     if (!dict.isDict("blocks"))
     {
         FatalIOErrorInFunction(dict)

@@ -34,6 +34,7 @@ SourceFiles
 #include "dictionary.H"
 #include "HashTable.H"
 #include "demSpecies.H"
+#include "demKeywordCheck.H"
 
 #include <vector>
 
@@ -48,17 +49,6 @@ std::vector<dem::speciesParams> readDemSpeciesList(const dictionary& cloudDict);
 
 //- A positive scalar entry, or a FatalIOError naming keyword and range
 scalar readPositiveScalar(const dictionary& dict, const word& keyword);
-
-//- Refuse keywords of dict that are not in valid (FatalIOError naming the
-//  keyword, the closest valid one and the list). macrosAllowed: a
-//  sub-dictionary that resembles no keyword only warns (a $macro).
-void checkDemKeywords
-(
-    const dictionary& dict,
-    const wordList& valid,
-    const word& context,
-    bool macrosAllowed
-);
 
 //- The contact-law options of demCloudProperties: tangentialDamping,
 //  clipNormalForce, rollingModel, rollingDampingRatio, wallPairRule
