@@ -55,4 +55,13 @@ switchVelocity|0|Keyword 'switchVelocity' of drive = 0 is out of range
 probeLocation|(5 0.525 0.05)|is outside the mesh
 direction|(0 0 0)|Keyword 'direction' of drive is a zero vector
 BAD
+    # a misspelt keyword is refused with the closest valid one (not left at its default)
+    cp "$work/fvOptions.good" "$c/system/fvOptions"
+    sed -i "s|^    switchVelocity |    switchVelocty |" "$c/system/fvOptions"
+    if ( cd "$c" && demPimpleFoam > log.bad 2>&1 ); then
+        echo "FAIL: switchVelocty was accepted"; exit 1
+    fi
+    grep -q "unknown keyword 'switchVelocty' (did you mean 'switchVelocity'?)" "$c/log.bad" \
+        || { echo "FAIL: no clear error for switchVelocty:"; tail -15 "$c/log.bad"; exit 1; }
+    echo "refused as expected: switchVelocty"
 fi

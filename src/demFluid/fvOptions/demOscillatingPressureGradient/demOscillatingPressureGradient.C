@@ -26,6 +26,7 @@ namespace fv
 
 void Foam::fv::demOscillatingPressureGradient::readCoeffs()
 {
+    checkDriveKeywords({"gradient", "switchVelocity", "probeLocation", "initialSign"});
     readDriveCoeffs();
     gradient_ = readPositive("gradient");
     switchVelocity_ = readPositive("switchVelocity");

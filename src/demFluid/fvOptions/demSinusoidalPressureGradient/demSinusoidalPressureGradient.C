@@ -24,6 +24,7 @@ namespace fv
 
 void Foam::fv::demSinusoidalPressureGradient::readCoeffs()
 {
+    checkDriveKeywords({"amplitude", "frequency", "phase"});
     readDriveCoeffs();
     amplitude_ = readPositive("amplitude");
     frequency_ = readPositive("frequency");

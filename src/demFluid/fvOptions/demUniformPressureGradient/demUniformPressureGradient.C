@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demUniformPressureGradient.H"
+#include "demKeywordCheck.H"
 #include "fvMatrices.H"
 
 
@@ -40,6 +41,23 @@ void Foam::fv::demUniformPressureGradient::readDriveCoeffs()
             << exit(FatalIOError);
     }
     direction_ /= mag(direction_);
+}
+
+
+void Foam::fv::demUniformPressureGradient::checkDriveKeywords
+(
+    const wordList& driveKeys
+) const
+{
+    // the keywords fv::option and cellSetOption read (coeffs_ is the option's
+    // dictionary itself unless a <type>Coeffs sub-dictionary is given)
+    wordList valid
+    {
+        "type", "active", "log", "selectionMode", "cellSet", "cellZone", "points",
+        "timeStart", "duration", word(modelType_ + "Coeffs"), "fields", "direction"
+    };
+    valid.append(driveKeys);
+    checkDemKeywords(coeffs_, valid, "fvOption " + name_, false);
 }
 
 

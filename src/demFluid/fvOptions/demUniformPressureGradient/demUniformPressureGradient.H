@@ -47,6 +47,10 @@ protected:
         //- Read 'fields' and 'direction' (FatalIOError naming the keyword)
         void readDriveCoeffs();
 
+        //- Refuse keywords of coeffs_ other than the fvOption's own
+        //  (selection, timing), 'fields', 'direction' and the drive's
+        void checkDriveKeywords(const wordList& driveKeys) const;
+
         //- A keyword of coeffs_ that must be > 0
         scalar readPositive(const word& key) const;
 
