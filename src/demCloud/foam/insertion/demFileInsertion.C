@@ -193,14 +193,9 @@ std::vector<record> readCsv(const fileName& file, const word& defaultSpecies)
 
 // * * * * * * * * * * * * * * * * * List  * * * * * * * * * * * * * * * * * //
 
-std::vector<record> readList(const fileName& file, const word& defaultSpecies)
+//- Skip an optional FoamFile header, taking its format (ascii/binary)
+void skipOptionalHeader(Istream& is)
 {
-    IFstream is(file);
-    if (!is.good())
-    {
-        FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, file)
-            << "Cannot open the particle file " << file << exit(FatalIOError);
-    }
     token first(is);
     if (first.isWord() && first.wordToken() == "FoamFile")
     {
@@ -211,6 +206,18 @@ std::vector<record> readList(const fileName& file, const word& defaultSpecies)
     {
         is.putBack(first);
     }
+}
+
+
+std::vector<record> readList(const fileName& file, const word& defaultSpecies)
+{
+    IFstream is(file);
+    if (!is.good())
+    {
+        FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, file)
+            << "Cannot open the particle file " << file << exit(FatalIOError);
+    }
+    skipOptionalHeader(is);
     label expected = -1;
     token t(is);
     if (t.isLabel())
@@ -297,16 +304,7 @@ Field<Type> readFieldFile(const fileName& file)
         FatalIOError(FUNCTION_NAME, __FILE__, __LINE__, file)
             << "Cannot read the cloud field " << file << exit(FatalIOError);
     }
-    token first(is);
-    if (first.isWord() && first.wordToken() == "FoamFile")
-    {
-        const dictionary header(is);
-        is.format(header.getOrDefault<word>("format", "ascii"));
-    }
-    else
-    {
-        is.putBack(first);
-    }
+    skipOptionalHeader(is);
     return Field<Type>(is);
 }
 
