@@ -141,6 +141,49 @@ TEST(bfcBadInput, misspeltKeywordsAreRefused)
         allWalls, "elliptic { maxIters 10; }\n"
     ));
     EXPECT_HAS(msg, "elliptic: unknown keyword 'maxIters' (did you mean 'maxIter'?)");
+
+    // a patch, an edge and a surface take only what their type reads: a
+    // misspelt 'project' would leave the patch unprojected without a word
+    const std::string blocks =
+        "left  { vertices (0 1 2 3 6 7 8 9); cells (4 4 4); }\n"
+        "right { vertices (1 4 5 2 7 10 11 8); cells (4 4 4); }\n";
+    std::string patches = allWalls;
+    patches.replace(patches.find("type wall;"), 10, "type wall; projct drum;");
+    msg = generate(bfcTest::twoBoxes
+    (
+        blocks, patches,
+        "surfaces { drum { type cylinder; point1 (0 0 0); point2 (0 0 1); radius 2; } }\n"
+    ));
+    EXPECT_HAS(msg, "patch walls: unknown keyword 'projct' (did you mean 'project'?)");
+    EXPECT_HAS(msg, "faces");
+    patches = allWalls;
+    patches.replace(patches.find("type wall;"), 10, "type wall; neighbourPatch walls;");
+    msg = generate(bfcTest::twoBoxes(blocks, patches));
+    EXPECT_HAS(msg, "patch walls: unknown keyword 'neighbourPatch'");
+    msg = generate(bfcTest::twoBoxes
+    (
+        blocks, allWalls,
+        "edges { e0 { type arc; vertices (0 1); piont (0.5 -0.2 0); } }\n"
+    ));
+    EXPECT_HAS(msg, "edge e0: unknown keyword 'piont' (did you mean 'point'?)");
+    msg = generate(bfcTest::twoBoxes
+    (
+        blocks, allWalls,
+        "edges { e0 { type spline; vertices (0 1); points ((0.5 -0.1 0)); point (0 0 0); } }\n"
+    ));
+    EXPECT_HAS(msg, "edge e0: unknown keyword 'point' (did you mean 'points'?)");
+    msg = generate(bfcTest::twoBoxes
+    (
+        blocks, allWalls,
+        "surfaces { drum { type cylinder; point1 (0 0 0); point2 (0 0 1); raduis 2; } }\n"
+    ));
+    EXPECT_HAS(msg, "surface drum: unknown keyword 'raduis' (did you mean 'radius'?)");
+    msg = generate(bfcTest::twoBoxes
+    (
+        blocks, allWalls,
+        "surfaces { top { type plane; point (0 0 1); normal (0 0 1); slid no; } }\n"
+    ));
+    EXPECT_HAS(msg, "surface top: unknown keyword 'slid' (did you mean 'slide'?)");
 }
 
 

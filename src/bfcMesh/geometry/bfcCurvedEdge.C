@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "bfcCurvedEdge.H"
+#include "demKeywordCheck.H"
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
 
@@ -87,7 +88,11 @@ Foam::bfc::arcEdge::arcEdge
     const dictionary& dict
 )
 :
-    curvedEdge(name, vertices, dict),
+    curvedEdge
+    (
+        name, vertices,
+        checkedDemKeywords(dict, {"type", "vertices", "point"}, "edge " + name)
+    ),
     centre_(Zero),
     e1_(Zero),
     e2_(Zero),
@@ -146,7 +151,11 @@ Foam::bfc::splineEdge::splineEdge
     const dictionary& dict
 )
 :
-    curvedEdge(name, vertices, dict)
+    curvedEdge
+    (
+        name, vertices,
+        checkedDemKeywords(dict, {"type", "vertices", "points"}, "edge " + name)
+    )
 {
     const pointField inner(dict.get<pointField>("points"));
 

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "bfcSurface.H"
+#include "demKeywordCheck.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -61,7 +62,15 @@ Foam::bfc::cylinderSurface::cylinderSurface
     const dictionary& dict
 )
 :
-    surface(name, dict, false),
+    surface
+    (
+        name,
+        checkedDemKeywords
+        (
+            dict, {"type", "slide", "point1", "point2", "radius"}, "surface " + name
+        ),
+        false
+    ),
     p1_(dict.get<point>("point1")),
     axis_(dict.get<point>("point2") - p1_),
     radius_(dict.get<scalar>("radius"))
@@ -96,7 +105,12 @@ Foam::bfc::planeSurface::planeSurface
     const dictionary& dict
 )
 :
-    surface(name, dict, true),
+    surface
+    (
+        name,
+        checkedDemKeywords(dict, {"type", "slide", "point", "normal"}, "surface " + name),
+        true
+    ),
     p0_(dict.get<point>("point")),
     normal_(dict.get<vector>("normal"))
 {

@@ -103,6 +103,11 @@ void Foam::bfc::meshDescription::readPatches()
         p.name = e.keyword();
         p.type = pd.get<word>("type");
         p.surface = -1;
+        // only what is read here: a misspelt 'project' would silently leave
+        // the patch unprojected
+        wordList valid({"type", "faces", "project"});
+        if (p.type == "cyclic") valid.append("neighbourPatch");
+        checkDemKeywords(pd, valid, "patch " + p.name, false);
 
         if (!allowedTypes.found(p.type))
         {

@@ -10,6 +10,9 @@ Description
     checkDemKeywords(dict, valid, context, macrosAllowed)
         every entry must be valid; with macrosAllowed a sub-dictionary that
         resembles no valid keyword only warns (a $macro of the user's)
+    checkedDemKeywords(dict, valid, context)
+        checkDemKeywords without macros, returning dict: for a constructor's
+        initialiser list (the check before the first keyword is read)
     checkDemKeywordTypos(dict, valid, context)
         only entries that resemble a valid keyword without being one are
         refused: for dictionaries whose top level holds the user's own
@@ -120,6 +123,21 @@ inline void checkDemKeywords
         }
         demKeywords::refuse(dict, context, key, best, typo, valid);
     }
+}
+
+
+//- dict after checkDemKeywords (no macros): for a constructor's initialiser
+//  list, so that the check comes before any keyword is read and a misspelt
+//  keyword is named as such, not as a missing one
+inline const dictionary& checkedDemKeywords
+(
+    const dictionary& dict,
+    const wordList& valid,
+    const word& context
+)
+{
+    checkDemKeywords(dict, valid, context, false);
+    return dict;
 }
 
 
