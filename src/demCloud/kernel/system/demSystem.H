@@ -120,6 +120,7 @@ private:
     std::vector<demPairSlot> pairs_;
     std::vector<vec3> pairHist_;    //!< tangential springs, parallel to pairs_
     std::vector<vec3> pairRoll_;    //!< rolling springs (EPSD only), parallel to pairs_
+    std::vector<std::uint32_t> touching_;   //!< slots in contact this step (pair loop scratch)
     std::vector<std::pair<particleId, particleId>> pairKeys_;
     std::vector<std::pair<std::uint32_t, particleId>> planeKeys_;
     std::vector<std::pair<std::uint32_t, particleId>> cylKeys_;

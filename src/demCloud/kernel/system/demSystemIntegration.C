@@ -49,6 +49,184 @@ inline Foam::dem::vec3 spinKick
       : Foam::dem::vec3(k*P.torque[i]);
 }
 
+// true if some particle (ghosts included) feels a fluid drag or torque: the
+// kicks then take the exact drag factor; without, the passes below skip the
+// drag terms in loops of their own (the same arithmetic, so the same bits).
+// A NaN coefficient counts as none, as in kick(); max() vectorises.
+bool anyFluidDrag(const Foam::dem::demParticles& P)
+{
+    const std::size_t N = P.size();
+    const double* __restrict b = P.dragCoeff.data();
+    const double* __restrict br = P.rotDragCoeff.data();
+    double mb = 0, mbr = 0;
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        mb = b[i] > mb ? b[i] : mb;
+        mbr = br[i] > mbr ? br[i] : mbr;
+    }
+    return mb > 0 || mbr > 0;
+}
+
+// The first half kick and the drift of the owned particles, with the end-of-
+// step velocities predicted from the old forces (used by the dashpots; ghosts
+// keep theirs). Returns the largest squared displacement since the last build
+// (when tracked), or stops at the first particle that would move more than its
+// radius: its index in tooFast (N when none). Raw pointers: stores through
+// P's vectors would otherwise make the compiler reload every data pointer.
+template<bool Drag>
+double halfKickDrift
+(
+    Foam::dem::demParticles& P, Foam::dem::vec3* __restrict vEnd,
+    Foam::dem::vec3* __restrict wEnd, const Foam::dem::vec3* __restrict x0,
+    bool track, double h, double dt, std::size_t& tooFast
+)
+{
+    using Foam::dem::vec3;
+    const std::size_t N = P.size();
+    vec3* __restrict x = P.x.data();
+    vec3* __restrict v = P.v.data();
+    vec3* __restrict w = P.omega.data();
+    const vec3* __restrict f = P.f.data();
+    const vec3* __restrict t = P.torque.data();
+    const double* __restrict m = P.mass.data();
+    const double* __restrict I = P.inertia.data();
+    const double* __restrict r = P.radius.data();
+    const unsigned char* __restrict ghost = P.ghost.data();
+    double maxDisp2 = 0;
+    tooFast = N;
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        if (ghost[i])
+        {
+            vEnd[i] = v[i];
+            wEnd[i] = w[i];
+            continue;
+        }
+        // one factor per particle for the kick and the prediction
+        const double kv = kickFactor(h, m[i], Drag ? P.dragCoeff[i] : 0.0);
+        const double kw = kickFactor(h, I[i], Drag ? P.rotDragCoeff[i] : 0.0);
+        if (Drag)
+        {
+            const vec3 dv = kick(P, i, kv);
+            const vec3 dw = spinKick(P, i, kw);
+            v[i] += dv;
+            w[i] += dw;
+            if (P.dragCoeff[i] > 0)
+            {
+                // the drag's share of the kick; the prediction from the
+                // half-kicked velocity (a stiff particle does not overshoot)
+                P.dragImpulse[i] += m[i]*dv - h*f[i];
+                vEnd[i] = v[i] + kick(P, i, kv);
+            }
+            else
+            {
+                vEnd[i] = v[i] + dv;
+            }
+            wEnd[i] = P.rotDragCoeff[i] > 0
+                ? vec3(w[i] + spinKick(P, i, kw)) : vec3(w[i] + dw);
+        }
+        else
+        {
+            const vec3 dv(kv*f[i]);
+            const vec3 dw(kw*t[i]);
+            v[i] += dv;
+            w[i] += dw;
+            vEnd[i] = v[i] + dv;
+            wEnd[i] = w[i] + dw;
+        }
+        const vec3 dx = dt*v[i];
+        if (std::isgreater(dx.squaredNorm(), r[i]*r[i]))
+        {
+            tooFast = i;
+            return maxDisp2;
+        }
+        x[i] += dx;
+        if (track)
+        {
+            const double d2 = (x[i] - x0[i]).squaredNorm();
+            maxDisp2 = std::isgreater(d2, maxDisp2) ? d2 : maxDisp2;
+        }
+    }
+    return maxDisp2;
+}
+
+// The end-of-step velocities of every particle (ghosts included) predicted
+// again after the exchange: ghosts carry their owner's half-kicked velocity
+// and old force, so the same expression as on the owner gives bit-identical
+// dashpots
+template<bool Drag>
+void predictEnd
+(
+    const Foam::dem::demParticles& P, Foam::dem::vec3* __restrict vEnd,
+    Foam::dem::vec3* __restrict wEnd, double h
+)
+{
+    using Foam::dem::vec3;
+    const std::size_t M = P.size();
+    const vec3* __restrict v = P.v.data();
+    const vec3* __restrict w = P.omega.data();
+    const vec3* __restrict f = P.f.data();
+    const vec3* __restrict t = P.torque.data();
+    const double* __restrict m = P.mass.data();
+    const double* __restrict I = P.inertia.data();
+    for (std::size_t i = 0; i < M; ++i)
+    {
+        if (Drag)
+        {
+            vEnd[i] = v[i] + kick(P, i, kickFactor(h, m[i], P.dragCoeff[i]));
+            wEnd[i] = w[i] + spinKick(P, i, kickFactor(h, I[i], P.rotDragCoeff[i]));
+        }
+        else
+        {
+            vEnd[i] = v[i] + vec3(kickFactor(h, m[i], 0.0)*f[i]);
+            wEnd[i] = w[i] + vec3(kickFactor(h, I[i], 0.0)*t[i]);
+        }
+    }
+}
+
+// The second half kick of the owned particles; true if a state is not finite
+// (checked only when asked)
+template<bool Drag>
+bool halfKick(Foam::dem::demParticles& P, double h, bool checkFinite)
+{
+    using Foam::dem::vec3;
+    const std::size_t N = P.size();
+    const vec3* __restrict x = P.x.data();
+    vec3* __restrict v = P.v.data();
+    vec3* __restrict w = P.omega.data();
+    const vec3* __restrict f = P.f.data();
+    const vec3* __restrict t = P.torque.data();
+    const double* __restrict m = P.mass.data();
+    const double* __restrict I = P.inertia.data();
+    const unsigned char* __restrict ghost = P.ghost.data();
+    bool bad = false;
+    for (std::size_t i = 0; i < N; ++i)
+    {
+        if (ghost[i]) continue;
+        if (Drag)
+        {
+            const vec3 dv = kick(P, i, kickFactor(h, m[i], P.dragCoeff[i]));
+            if (P.dragCoeff[i] > 0)
+            {
+                P.dragImpulse[i] += m[i]*dv - h*f[i];
+            }
+            v[i] += dv;
+            w[i] += spinKick(P, i, kickFactor(h, I[i], P.rotDragCoeff[i]));
+        }
+        else
+        {
+            v[i] += vec3(kickFactor(h, m[i], 0.0)*f[i]);
+            w[i] += vec3(kickFactor(h, I[i], 0.0)*t[i]);
+        }
+        if (checkFinite)
+        {
+            bad = bad || !std::isfinite(v[i].squaredNorm() + w[i].squaredNorm()
+                + x[i].squaredNorm());
+        }
+    }
+    return bad;
+}
+
 } // namespace
 
 void Foam::dem::demSystem::substep()
@@ -57,56 +235,24 @@ void Foam::dem::demSystem::substep()
     const std::size_t N = P.size();
     const double h = 0.5*dtSub_;
     const double dt = dtSub_;
-    double maxDisp2 = 0;
     vEnd_.resize(N);
     wEnd_.resize(N);
     const bool track = !needRebuild_ && x0_.size() == N;
-    // half kick, drift, and the end-of-step velocity predicted with the old
-    // forces (used by the dashpots), in one pass
-    for (std::size_t i = 0; i < N; ++i)
+    const bool drag = anyFluidDrag(P);
+    std::size_t tooFast = N;
+    const double maxDisp2 = drag
+        ? halfKickDrift<true>(P, vEnd_.data(), wEnd_.data(), x0_.data(), track, h, dt, tooFast)
+        : halfKickDrift<false>(P, vEnd_.data(), wEnd_.data(), x0_.data(), track, h, dt, tooFast);
+    if (tooFast < N)
     {
-        if (P.ghost[i])
-        {
-            vEnd_[i] = P.v[i];
-            wEnd_[i] = P.omega[i];
-            continue;
-        }
-        // one factor per particle for the kick and the prediction
-        const double kv = kickFactor(h, P.mass[i], P.dragCoeff[i]);
-        const double kw = kickFactor(h, P.inertia[i], P.rotDragCoeff[i]);
-        const vec3 dv = kick(P, i, kv);
-        const vec3 dw = spinKick(P, i, kw);
-        P.v[i] += dv;
-        P.omega[i] += dw;
-        if (P.dragCoeff[i] > 0)
-        {
-            // the drag's share of the kick; the prediction from the
-            // half-kicked velocity (a stiff particle does not overshoot)
-            P.dragImpulse[i] += P.mass[i]*dv - h*P.f[i];
-            vEnd_[i] = P.v[i] + kick(P, i, kv);
-        }
-        else
-        {
-            vEnd_[i] = P.v[i] + dv;
-        }
-        wEnd_[i] = P.rotDragCoeff[i] > 0 ? vec3(P.omega[i] + spinKick(P, i, kw)) : vec3(P.omega[i] + dw);
+        const std::size_t i = tooFast;
         const vec3 dx = dt*P.v[i];
-        const double r = P.radius[i];
-        if (std::isgreater(dx.squaredNorm(), r*r))
-        {
-            std::ostringstream os;
-            os  << "particle " << P.id[i] << " moved " << toString(dx.norm())
-                << " m in DEM step " << step_ << ", more than its radius " << toString(r)
-                << " m: the time step is too large for its velocity " << toString(P.v[i].norm())
-                << " m/s (contacts could be tunnelled)";
-            throw numericalError(os.str(), P.id[i], step_);
-        }
-        P.x[i] += dx;
-        if (track)
-        {
-            const double d2 = (P.x[i] - x0_[i]).squaredNorm();
-            maxDisp2 = std::isgreater(d2, maxDisp2) ? d2 : maxDisp2;
-        }
+        std::ostringstream os;
+        os  << "particle " << P.id[i] << " moved " << toString(dx.norm())
+            << " m in DEM step " << step_ << ", more than its radius " << toString(P.radius[i])
+            << " m: the time step is too large for its velocity " << toString(P.v[i].norm())
+            << " m/s (contacts could be tunnelled)";
+        throw numericalError(os.str(), P.id[i], step_);
     }
     bool needBuild = !track || 4*maxDisp2 > skin_*skin_;
     if (exchange_)
@@ -129,36 +275,24 @@ void Foam::dem::demSystem::substep()
     {
         // particles migrated / ghosts refreshed: predict again (f, torque
         // travel with the particles)
-        const std::size_t M = P.size();
-        vEnd_.resize(M);
-        wEnd_.resize(M);
-        // ghosts carry their owner's half-kicked velocity and old force:
-        // the same expression as on the owner gives bit-identical dashpots
-        for (std::size_t i = 0; i < M; ++i)
+        vEnd_.resize(P.size());
+        wEnd_.resize(P.size());
+        if (drag || anyFluidDrag(P))
         {
-            vEnd_[i] = P.v[i] + kick(P, i, kickFactor(h, P.mass[i], P.dragCoeff[i]));
-            wEnd_[i] = P.omega[i] + spinKick(P, i, kickFactor(h, P.inertia[i], P.rotDragCoeff[i]));
+            predictEnd<true>(P, vEnd_.data(), wEnd_.data(), h);
+        }
+        else
+        {
+            predictEnd<false>(P, vEnd_.data(), wEnd_.data(), h);
         }
     }
     computeForces(dt);
-    bool bad = false;
+    // the coupling sets drag only between steps, but migrated particles carry theirs
+    const bool dragEnd = drag || (exchange_ && anyFluidDrag(P));
+    const bool bad = dragEnd
+        ? halfKick<true>(P, h, settings_.checkFinite)
+        : halfKick<false>(P, h, settings_.checkFinite);
     const std::size_t Nend = P.size();
-    for (std::size_t i = 0; i < Nend; ++i)
-    {
-        if (P.ghost[i]) continue;
-        const vec3 dv = kick(P, i, kickFactor(h, P.mass[i], P.dragCoeff[i]));
-        if (P.dragCoeff[i] > 0)
-        {
-            P.dragImpulse[i] += P.mass[i]*dv - h*P.f[i];
-        }
-        P.v[i] += dv;
-        P.omega[i] += spinKick(P, i, kickFactor(h, P.inertia[i], P.rotDragCoeff[i]));
-        if (settings_.checkFinite)
-        {
-            bad = bad || !std::isfinite(P.v[i].squaredNorm() + P.omega[i].squaredNorm()
-                + P.x[i].squaredNorm());
-        }
-    }
     if (bad)
     {
         for (std::size_t i = 0; i < Nend; ++i)

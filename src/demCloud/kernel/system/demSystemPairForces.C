@@ -52,11 +52,23 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
     vec3* __restrict rollHist = Roll::hasHistory ? pairRoll_.data() : nullptr;
     const double* __restrict inertia = P.inertia.data();
     const unsigned char* __restrict ghost = P.ghost.data();
-    std::size_t nc = 0;
     const std::size_t np = pairs_.size();
-    for (std::size_t k = 0; k < np; ++k)
+    demPairSlot* __restrict slots = pairs_.data();
+    // In blocks of slots (the partners' data stays in L1 between the passes):
+    // pass 1, the distance filter, lists the block's slots in contact without
+    // a branch on the (unpredictable) outcome, and an open contact loses its
+    // spring; pass 2 evaluates the law and scatters over those, in list order
+    constexpr std::size_t block = 256;
+    if (touching_.size() < block) touching_.resize(block);
+    std::uint32_t* __restrict touching = touching_.data();
+    std::size_t nContacts = 0;
+    for (std::size_t k0 = 0; k0 < np; k0 += block)
     {
-        demPairSlot& s = pairs_[k];
+    const std::size_t k1 = std::min(np, k0 + block);
+    std::size_t nc = 0;
+    for (std::size_t k = k0; k < k1; ++k)
+    {
+        demPairSlot& s = slots[k];
         const std::uint32_t a = s.a, b = s.b;
         vec3 d = x[a] - x[b];
         if (periodic)
@@ -64,12 +76,25 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
             d -= vec3(s.shift[0]*L[0], s.shift[1]*L[1], s.shift[2]*L[2]);
         }
         const double R = r[a] + r[b];
-        const double d2 = d.squaredNorm();
-        if (!std::isless(d2, R*R))
+        const bool inContact = std::isless(d.squaredNorm(), R*R);
+        s.hasHist &= std::uint8_t(inContact);
+        touching[nc] = std::uint32_t(k);
+        nc += inContact;
+    }
+    nContacts += nc;
+    for (std::size_t j = 0; j < nc; ++j)
+    {
+        const std::size_t k = touching[j];
+        demPairSlot& s = slots[k];
+        const std::uint32_t a = s.a, b = s.b;
+        // the same expressions as in the filter: the same bits
+        vec3 d = x[a] - x[b];
+        if (periodic)
         {
-            if (s.hasHist) s.hasHist = 0;   // contact open: spring removed
-            continue;
+            d -= vec3(s.shift[0]*L[0], s.shift[1]*L[1], s.shift[2]*L[2]);
         }
+        const double R = r[a] + r[b];
+        const double d2 = d.squaredNorm();
         const double dist = std::sqrt(d2);
         const vec3 n = dist > 0 ? vec3(d/dist) : vec3::UnitX();
         const double delta = R - dist;
@@ -126,9 +151,9 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
             t[a] += M;
             t[b] -= M;
         }
-        ++nc;
     }
-    nContacts_ = nc;
+    }
+    nContacts_ = nContacts;
 }
 
 void Foam::dem::demSystem::pairForces(double dtHist)
