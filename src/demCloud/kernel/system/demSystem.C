@@ -308,6 +308,7 @@ std::size_t Foam::dem::demSystem::memoryBytes() const
         + pairs_.capacity()*sizeof(demPairSlot)
         + (pairHist_.capacity() + pairRoll_.capacity())*sizeof(vec3)
         + touching_.capacity()*sizeof(std::uint32_t)
+        + pairConst_.capacity()*sizeof(pairConstants)
         + triHist_.capacity()*sizeof(triHistory)
         + pairKeys_.capacity()*sizeof(pairKeys_[0])
         + (planeSlots_.capacity() + cylSlots_.capacity())*sizeof(wallSlot)

@@ -121,6 +121,9 @@ private:
     std::vector<vec3> pairHist_;    //!< tangential springs, parallel to pairs_
     std::vector<vec3> pairRoll_;    //!< rolling springs (EPSD only), parallel to pairs_
     std::vector<std::uint32_t> touching_;   //!< slots in contact this step (pair loop scratch)
+    //- Per slot, fixed between builds: m* and R* (parallel to pairs_)
+    struct pairConstants { double mEff; double rEff; };
+    std::vector<pairConstants> pairConst_;
     std::vector<std::pair<particleId, particleId>> pairKeys_;
     std::vector<std::pair<std::uint32_t, particleId>> planeKeys_;
     std::vector<std::pair<std::uint32_t, particleId>> cylKeys_;

@@ -89,8 +89,13 @@ void Foam::dem::demSystem::rebuild()
     pairKeys_.resize(np);
     pairHist_.resize(np);
     pairRoll_.assign(rollHist ? np : 0, vec3::Zero());
+    pairConst_.resize(np);
     for (std::size_t s = 0; s < np; ++s)
     {
+        // the pair loop's expressions, evaluated once per build: the same bits
+        const std::uint32_t a = pairs_[s].a, b = pairs_[s].b;
+        pairConst_[s].mEff = P.mass[a]*P.mass[b]/(P.mass[a] + P.mass[b]);
+        pairConst_[s].rEff = P.radius[a]*P.radius[b]/(P.radius[a] + P.radius[b]);
         const std::pair<particleId, particleId> key(P.id[pairs_[s].a], P.id[pairs_[s].b]);
         pairKeys_[s] = key;
         if (old.empty()) continue;

@@ -54,6 +54,7 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
     const unsigned char* __restrict ghost = P.ghost.data();
     const std::size_t np = pairs_.size();
     demPairSlot* __restrict slots = pairs_.data();
+    const pairConstants* __restrict pc = pairConst_.data();
     // In blocks of slots (the partners' data stays in L1 between the passes):
     // pass 1, the distance filter, lists the block's slots in contact without
     // a branch on the (unpredictable) outcome, and an open contact loses its
@@ -64,94 +65,94 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
     std::size_t nContacts = 0;
     for (std::size_t k0 = 0; k0 < np; k0 += block)
     {
-    const std::size_t k1 = std::min(np, k0 + block);
-    std::size_t nc = 0;
-    for (std::size_t k = k0; k < k1; ++k)
-    {
-        demPairSlot& s = slots[k];
-        const std::uint32_t a = s.a, b = s.b;
-        vec3 d = x[a] - x[b];
-        if (periodic)
+        const std::size_t k1 = std::min(np, k0 + block);
+        std::size_t nc = 0;
+        for (std::size_t k = k0; k < k1; ++k)
         {
-            d -= vec3(s.shift[0]*L[0], s.shift[1]*L[1], s.shift[2]*L[2]);
+            demPairSlot& s = slots[k];
+            const std::uint32_t a = s.a, b = s.b;
+            vec3 d = x[a] - x[b];
+            if (periodic)
+            {
+                d -= vec3(s.shift[0]*L[0], s.shift[1]*L[1], s.shift[2]*L[2]);
+            }
+            const double R = r[a] + r[b];
+            const bool inContact = std::isless(d.squaredNorm(), R*R);
+            s.hasHist &= std::uint8_t(inContact);
+            touching[nc] = std::uint32_t(k);
+            nc += inContact;
         }
-        const double R = r[a] + r[b];
-        const bool inContact = std::isless(d.squaredNorm(), R*R);
-        s.hasHist &= std::uint8_t(inContact);
-        touching[nc] = std::uint32_t(k);
-        nc += inContact;
-    }
-    nContacts += nc;
-    for (std::size_t j = 0; j < nc; ++j)
-    {
-        const std::size_t k = touching[j];
-        demPairSlot& s = slots[k];
-        const std::uint32_t a = s.a, b = s.b;
-        // the same expressions as in the filter: the same bits
-        vec3 d = x[a] - x[b];
-        if (periodic)
+        nContacts += nc;
+        for (std::size_t j = 0; j < nc; ++j)
         {
-            d -= vec3(s.shift[0]*L[0], s.shift[1]*L[1], s.shift[2]*L[2]);
+            const std::size_t k = touching[j];
+            demPairSlot& s = slots[k];
+            const std::uint32_t a = s.a, b = s.b;
+            // the same expressions as in the filter: the same bits
+            vec3 d = x[a] - x[b];
+            if (periodic)
+            {
+                d -= vec3(s.shift[0]*L[0], s.shift[1]*L[1], s.shift[2]*L[2]);
+            }
+            const double R = r[a] + r[b];
+            const double d2 = d.squaredNorm();
+            const double dist = std::sqrt(d2);
+            const vec3 n = dist > 0 ? vec3(d/dist) : vec3::UnitX();
+            const double delta = R - dist;
+            const vec3 vrel = v[a] - v[b] - (r[a]*w[a] + r[b]*w[b]).cross(n);
+            const vec3 vd = ve[a] - ve[b] - (r[a]*we[a] + r[b]*we[b]).cross(n);
+            const pairParams& pp = table[std::size_t(sp[a])*nS + std::size_t(sp[b])];
+            const double mEff = pc[k].mEff;
+            const double rEff = pc[k].rEff;
+            vec3 h = s.hasHist ? hist[k] : vec3::Zero();
+            const contactForce c = Model::evaluate(pp, delta, n, vrel, vd, mEff, rEff, dtHist, h);
+            const vec3& F = c.F;
+            hist[k] = h;
+            vec3 M = vec3::Zero();
+            if (Roll::active)
+            {
+                // rolling part of the relative spin (torsion about n excluded)
+                const vec3 wr0 = w[a] - w[b];
+                const vec3 wrd0 = we[a] - we[b];
+                const vec3 wr = wr0 - wr0.dot(n)*n;
+                const vec3 wrd = wrd0 - wrd0.dot(n)*n;
+                const double Ia = inertia[a], Ib = inertia[b];
+                const double Ja = Ia + m[a]*r[a]*r[a], Jb = Ib + m[b]*r[b]*r[b];
+                const rollingInertia I{Ia*Ib/(Ia + Ib), Ja*Jb/(Ja + Jb)};
+                vec3 rh = vec3::Zero();
+                if (Roll::hasHistory && s.hasHist) rh = rollHist[k];
+                M = Roll::torque(pp, n, wr, wrd, std::max(c.Fn, 0.0), c.kn, rEff, I, dtHist, rh);
+                if (Roll::hasHistory) rollHist[k] = rh;
+            }
+            s.hasHist = 1;
+            if (recordContacts_ && !ghost[a] && (!ghost[b] || P.id[a] < P.id[b])
+             && recorded(P.id[a], P.id[b]))
+            {
+                contactRecord rec;
+                rec.a = P.id[a];
+                rec.b = P.id[b];
+                rec.overlap = delta;
+                rec.normal = n;
+                rec.point = x[a] - (r[a] - 0.5*delta)*n;
+                rec.Fn = c.Fn;
+                rec.Ft = c.Ft;
+                rec.rollingTorque = M;
+                rec.slip = c.slip;
+                records_.push_back(rec);
+            }
+            // scatter in list order: with the ordered list (deterministicSum)
+            // each particle receives its contacts in increasing partner id
+            const vec3 tn = n.cross(c.Ft);
+            f[a] += F;
+            f[b] -= F;
+            t[a] -= r[a]*tn;
+            t[b] -= r[b]*tn;
+            if (Roll::active)
+            {
+                t[a] += M;
+                t[b] -= M;
+            }
         }
-        const double R = r[a] + r[b];
-        const double d2 = d.squaredNorm();
-        const double dist = std::sqrt(d2);
-        const vec3 n = dist > 0 ? vec3(d/dist) : vec3::UnitX();
-        const double delta = R - dist;
-        const vec3 vrel = v[a] - v[b] - (r[a]*w[a] + r[b]*w[b]).cross(n);
-        const vec3 vd = ve[a] - ve[b] - (r[a]*we[a] + r[b]*we[b]).cross(n);
-        const pairParams& pp = table[std::size_t(sp[a])*nS + std::size_t(sp[b])];
-        const double mEff = m[a]*m[b]/(m[a] + m[b]);
-        const double rEff = r[a]*r[b]/R;
-        vec3 h = s.hasHist ? hist[k] : vec3::Zero();
-        const contactForce c = Model::evaluate(pp, delta, n, vrel, vd, mEff, rEff, dtHist, h);
-        const vec3& F = c.F;
-        hist[k] = h;
-        vec3 M = vec3::Zero();
-        if (Roll::active)
-        {
-            // rolling part of the relative spin (torsion about n excluded)
-            const vec3 wr0 = w[a] - w[b];
-            const vec3 wrd0 = we[a] - we[b];
-            const vec3 wr = wr0 - wr0.dot(n)*n;
-            const vec3 wrd = wrd0 - wrd0.dot(n)*n;
-            const double Ia = inertia[a], Ib = inertia[b];
-            const double Ja = Ia + m[a]*r[a]*r[a], Jb = Ib + m[b]*r[b]*r[b];
-            const rollingInertia I{Ia*Ib/(Ia + Ib), Ja*Jb/(Ja + Jb)};
-            vec3 rh = vec3::Zero();
-            if (Roll::hasHistory && s.hasHist) rh = rollHist[k];
-            M = Roll::torque(pp, n, wr, wrd, std::max(c.Fn, 0.0), c.kn, rEff, I, dtHist, rh);
-            if (Roll::hasHistory) rollHist[k] = rh;
-        }
-        s.hasHist = 1;
-        if (recordContacts_ && !ghost[a] && (!ghost[b] || P.id[a] < P.id[b])
-         && recorded(P.id[a], P.id[b]))
-        {
-            contactRecord rec;
-            rec.a = P.id[a];
-            rec.b = P.id[b];
-            rec.overlap = delta;
-            rec.normal = n;
-            rec.point = x[a] - (r[a] - 0.5*delta)*n;
-            rec.Fn = c.Fn;
-            rec.Ft = c.Ft;
-            rec.rollingTorque = M;
-            rec.slip = c.slip;
-            records_.push_back(rec);
-        }
-        // scatter in list order: with the ordered list (deterministicSum)
-        // each particle receives its contacts in increasing partner id
-        const vec3 tn = n.cross(c.Ft);
-        f[a] += F;
-        f[b] -= F;
-        t[a] -= r[a]*tn;
-        t[b] -= r[b]*tn;
-        if (Roll::active)
-        {
-            t[a] += M;
-            t[b] -= M;
-        }
-    }
     }
     nContacts_ = nContacts;
 }
