@@ -5,11 +5,15 @@ cross-section z = 0 of both meshes and the per-block quality table, and
 writes bfcMeshQuality.png and bfcMeshQuality.md next to this script.
 
 Usage (from a shell with etc/bashrc sourced):
-    python3 docs/verification/bfcMeshQuality.py [tutorialName]
+    python3 docs/verification/bfcMeshQuality.py [tutorialName] [--out DIR]
+    (--out: the table and figure into DIR; the long test
+     verification.bfcMeshQuality.published compares it with the committed one)
 """
 import os, re, shutil, subprocess, sys, tempfile
 
 here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, here)
+import verificationCommon as vc  # noqa: E402  (--out DIR: where the table goes)
 project = os.environ.get('DEM_PROJECT_DIR', os.path.abspath(os.path.join(here, '..', '..')))
 name = sys.argv[1] if len(sys.argv) > 1 else 'drumOGrid'
 tutorial = os.path.join(project, 'tutorials', 'meshes', name)
@@ -54,6 +58,10 @@ try:
     for label, args in (('algebraic', ['-algebraic']), ('elliptic', [])):
         case = os.path.join(work, label)
         shutil.copytree(os.path.join(tutorial, 'system'), os.path.join(case, 'system'))
+        # the tutorials write binary (commit 772306a); the points and faces are read as text
+        cd = os.path.join(case, 'system', 'controlDict')
+        text = re.sub(r'(?m)^writeFormat\s+\w+;', 'writeFormat     ascii;', open(cd).read())
+        open(cd, 'w').write(text)
         log = run(case, args)
         pts, faces = read_points(case), read_faces(case)
         start, n = patch_range(case, 'front')
@@ -68,7 +76,7 @@ finally:
     shutil.rmtree(work, ignore_errors=True)
 
 rows = [l.split() for l in report.splitlines() if l.strip() and not l.strip().startswith('#')]
-with open(os.path.join(here, 'bfcMeshQuality.md'), 'w') as f:
+with open(os.path.join(vc.outdir, 'bfcMeshQuality.md'), 'w') as f:
     f.write(f'# bfcMesh: algebraic start against elliptic result ({name})\n\n')
     f.write('Written by `docs/verification/bfcMeshQuality.py` from '
             '`postProcessing/bfcMesh/quality.dat`. minJac: smallest scaled corner Jacobian '
@@ -107,5 +115,5 @@ ax.set_title('Eq. (1) residual, largest block', fontsize=9)
 ax.grid(True, which='both', alpha=0.3)
 fig.suptitle(f'bfcMesh {name}: cross-section z = 0')
 fig.tight_layout()
-fig.savefig(os.path.join(here, 'bfcMeshQuality.png'), dpi=110)
-print(open(os.path.join(here, 'bfcMeshQuality.md')).read())
+fig.savefig(os.path.join(vc.outdir, 'bfcMeshQuality.png'), dpi=110)
+print(open(os.path.join(vc.outdir, 'bfcMeshQuality.md')).read())

@@ -10,6 +10,8 @@ Usage (from a shell with etc/bashrc sourced):
     (default n = 6 12 24 48 cells per side of the central square; the
      radial count is 2n/3 and the axial count 4, as the volume of the
      extruded section does not depend on it)
+    --out DIR: the table and figure into DIR (the long test
+    verification.bfcMeshVolume.published compares it with the committed one)
 """
 import math, os, re, shutil, subprocess, sys, tempfile, time
 
@@ -23,6 +25,8 @@ except ImportError:
         os.execv('/usr/bin/python3', ['/usr/bin/python3'] + sys.argv)
 
 here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, here)
+import verificationCommon as vc  # noqa: E402  (--out DIR: where the table goes)
 project = os.environ.get('DEM_PROJECT_DIR', os.path.abspath(os.path.join(here, '..', '..')))
 tutorial = os.path.join(project, 'tutorials', 'meshes', 'drumOGrid')
 exact = math.pi * 0.05**2 * 0.09 / 4
@@ -64,7 +68,7 @@ def order(key, i):
         return ''
     return f'{math.log(rows[i-1][key] / rows[i][key]) / math.log(rows[i]["n"] / rows[i-1]["n"]):.2f}'
 
-with open(os.path.join(here, 'bfcMeshVolume.md'), 'w') as f:
+with open(os.path.join(vc.outdir, 'bfcMeshVolume.md'), 'w') as f:
     f.write('# bfcMesh: volume of the cylinder against pi D^2 L / 4\n\n')
     f.write('drumOGrid (D = 50 mm, L = 90 mm), n cells per side of the central square, '
             f'2n/3 radial, 4 axial; exact volume {exact:.9e} m^3. '
@@ -93,6 +97,6 @@ try:
     a2.set_title('Run time (TFI + elliptic + write)')
     a2.grid(True, which='both', alpha=0.3)
     fig.tight_layout()
-    fig.savefig(os.path.join(here, 'bfcMeshVolume.png'), dpi=110)
+    fig.savefig(os.path.join(vc.outdir, 'bfcMeshVolume.png'), dpi=110)
 except ImportError:
     print('matplotlib missing: no figure')

@@ -22,7 +22,8 @@ u = U/e the interstitial velocity and n = (1-e)/V_p (for Gidaspow: Ergun).
 Usage (from a shell with etc/bashrc sourced):
     python3 docs/verification/ergunBed.py                (Gidaspow and DiFelice, 5 velocities)
     python3 docs/verification/ergunBed.py --test         (CTest: one Gidaspow point, no table)
-Writes docs/verification/ergunBed.md and .png.
+Writes docs/verification/ergunBed.md and .png (--out DIR: into DIR instead; the long test
+verification.ergunBed.published compares that table with the committed one).
 """
 import math, os, re, shutil, sys, tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -214,7 +215,7 @@ if test:
               (f'porosity of a random packing, in (0.36, 0.46): {r["eps"]:.4f}', 0.36 < r['eps'] < 0.46)]
     vc.finish(checks)
 
-with open(os.path.join(vc.here, 'ergunBed.md'), 'w') as f:
+with open(os.path.join(vc.outdir, 'ergunBed.md'), 'w') as f:
     f.write('# Fixed packed bed: pressure drop against Ergun\n\n')
     f.write('Reproduce: `python3 docs/verification/ergunBed.py` (from a shell with `etc/bashrc` sourced; '
             'the CTest `verification.ergunBed` runs the Gidaspow point at U = 10 mm/s).\n\n')
@@ -313,5 +314,5 @@ ax[2].set_title('error against run time')
 for a in ax:
     a.grid(True, which='both', alpha=0.3); a.legend(fontsize=7)
 fig.tight_layout()
-fig.savefig(os.path.join(vc.here, 'ergunBed.png'), dpi=110)
+fig.savefig(os.path.join(vc.outdir, 'ergunBed.png'), dpi=110)
 print('wrote ergunBed.md and ergunBed.png')

@@ -19,6 +19,8 @@ Usage (from a shell with etc/bashrc sourced):
          radial, 4 axial)
     python3 docs/verification/hagenPoiseuille.py --test [n1 n2 ...]
         (CTest: asserts the bounds below, writes no table)
+    --out DIR: the table and figure into DIR, not docs/verification (the long
+    test verification.hagenPoiseuille.published compares it with the committed one)
 """
 import math, os, shutil, sys, tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -115,7 +117,7 @@ if test:
     print('PASS' if ok else 'FAIL')
     sys.exit(0 if ok else 1)
 
-with open(os.path.join(vc.here, 'hagenPoiseuille.md'), 'w') as f:
+with open(os.path.join(vc.outdir, 'hagenPoiseuille.md'), 'w') as f:
     f.write('# Laminar Hagen-Poiseuille flow in the bfcMesh pipe\n\n')
     f.write('Reproduce: `python3 docs/verification/hagenPoiseuille.py` (from a shell with `etc/bashrc` '
             'sourced; the CTest `verification.hagenPoiseuille` runs n = 6, 12 and asserts the bounds).\n\n')
@@ -173,5 +175,5 @@ a2.set_xlabel('demPimpleFoam wall time [s] (250 (n/6)² steps)'); a2.set_ylabel(
 a2.set_title('error against run time')
 a2.grid(True, which='both', alpha=0.3); a2.legend(fontsize=8)
 fig.tight_layout()
-fig.savefig(os.path.join(vc.here, 'hagenPoiseuille.png'), dpi=110)
+fig.savefig(os.path.join(vc.outdir, 'hagenPoiseuille.png'), dpi=110)
 print('wrote hagenPoiseuille.md and hagenPoiseuille.png')

@@ -10,7 +10,8 @@ DEM step, with the wall time, for Schiller-Naumann and Di Felice drag.
 
 Usage (from a shell with etc/bashrc sourced):
     python3 docs/verification/settlingParticle.py
-Writes docs/verification/settlingParticle.md and .png.
+Writes docs/verification/settlingParticle.md and .png (--out DIR: into DIR instead; the long test
+verification.settlingParticle.published compares that table with the committed one).
 """
 import os, shutil, sys, tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -71,7 +72,7 @@ def order(series, i, key, hkey):
     return f'{vc.order(a[key], b[key], a[hkey], b[hkey]):.2f}'
 
 
-with open(os.path.join(vc.here, 'settlingParticle.md'), 'w') as f:
+with open(os.path.join(vc.outdir, 'settlingParticle.md'), 'w') as f:
     f.write('# A single particle settling in still liquid\n\n')
     f.write('Reproduce: `python3 docs/verification/settlingParticle.py` (from a shell with `etc/bashrc` '
             'sourced). The case, the exact solution and the comparison are those of the case test '
@@ -134,5 +135,5 @@ ax[2].set_xlabel('t [s]'); ax[2].set_ylabel('settling velocity [m/s]'); ax[2].se
 for a in ax:
     a.grid(True, which='both', alpha=0.3); a.legend(fontsize=7)
 fig.tight_layout()
-fig.savefig(os.path.join(vc.here, 'settlingParticle.png'), dpi=110)
+fig.savefig(os.path.join(vc.outdir, 'settlingParticle.png'), dpi=110)
 print('wrote settlingParticle.md and settlingParticle.png')

@@ -26,7 +26,8 @@ Usage (from a shell with etc/bashrc sourced):
     python3 docs/verification/settlingSuspension.py
     python3 docs/verification/settlingSuspension.py --test   (CTest: pressureGradientForce yes,
                                                               0.15 s, asserts, no table)
-Writes docs/verification/settlingSuspension.md and .png.
+Writes docs/verification/settlingSuspension.md and .png (--out DIR: into DIR instead; the long test
+verification.settlingSuspension.published compares that table with the committed one).
 """
 import math, os, re, shutil, sys, tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -151,7 +152,7 @@ if test:
                 f'{max(abs(r["eVol"]) for r in rows):.1e}', all(abs(r['eVol']) < 1e-9 for r in rows))]
     vc.finish(checks)
 
-with open(os.path.join(vc.here, 'settlingSuspension.md'), 'w') as f:
+with open(os.path.join(vc.outdir, 'settlingSuspension.md'), 'w') as f:
     f.write('# Settling suspension in a closed box: pressure difference against buoyant weight\n\n')
     f.write('Reproduce: `python3 docs/verification/settlingSuspension.py` (from a shell with `etc/bashrc` '
             'sourced; the CTest `verification.settlingSuspension` runs the pressureGradientForce-yes case to '
@@ -241,5 +242,5 @@ ax[1].set_title('pressure through the box')
 for a in ax:
     a.grid(True, alpha=0.3); a.legend(fontsize=7)
 fig.tight_layout()
-fig.savefig(os.path.join(vc.here, 'settlingSuspension.png'), dpi=110)
+fig.savefig(os.path.join(vc.outdir, 'settlingSuspension.png'), dpi=110)
 print('wrote settlingSuspension.md and settlingSuspension.png')

@@ -1,6 +1,7 @@
 """Shared helpers of the verification scripts in docs/verification: run an
 OpenFOAM/demFoam command in a case and time it, read fields, cell centres and
-volumes, and find the written times. Imported by the scripts next to it.
+volumes, and find the written times, and the folder the tables go to (--out).
+Imported by the scripts next to it.
 """
 import os, re, subprocess, sys, time
 
@@ -26,6 +27,25 @@ def reexec_with_numpy():
 reexec_with_numpy()
 import numpy as np  # noqa: E402
 from foamFieldIO import read_internal_field, read_cloud_field  # noqa: E402,F401
+
+
+def take_out_dir():
+    """The folder a script writes its .md and .png to: '--out DIR' (taken out of sys.argv, so
+    that the script's own arguments stay as they were), else this folder, where the docs
+    cite them. The long tests (tests/verification) write to a temporary folder and compare."""
+    if '--out' not in sys.argv[1:]:
+        return here
+    i = sys.argv.index('--out')
+    if i + 1 >= len(sys.argv):
+        sys.exit('--out needs a folder')
+    out = os.path.abspath(sys.argv[i + 1])
+    del sys.argv[i:i + 2]
+    os.makedirs(out, exist_ok=True)
+    return out
+
+
+# (after the re-exec above, which passes sys.argv on whole)
+outdir = take_out_dir()
 
 
 def run(case, *cmd, log=None):

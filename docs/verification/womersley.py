@@ -16,7 +16,8 @@ the exact ones, for several time steps (first order: Euler).
 
 Usage (from a shell with etc/bashrc sourced):
     python3 docs/verification/womersley.py [N1 N2 ...]   (steps per period, default 64 128 256 512)
-Writes docs/verification/womersley.md and .png.
+Writes docs/verification/womersley.md and .png (--out DIR: into DIR instead; the long test
+verification.womersley.published compares that table with the committed one).
 """
 import cmath, math, os, shutil, sys, tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -125,7 +126,7 @@ def order(key, i):
     return f'{vc.order(abs(rows[i-1][key]), abs(rows[i][key]), rows[i-1]["dt"], rows[i]["dt"]):.2f}'
 
 
-with open(os.path.join(vc.here, 'womersley.md'), 'w') as f:
+with open(os.path.join(vc.outdir, 'womersley.md'), 'w') as f:
     f.write('# Oscillating laminar pipe flow against the Womersley solution\n\n')
     f.write('Reproduce: `python3 docs/verification/womersley.py` (from a shell with `etc/bashrc` sourced).\n\n')
     f.write(f'The periodic pipe of [hagenPoiseuille.md](hagenPoiseuille.md) with n = {n} ({n*n + 4*n*nr} '
@@ -184,5 +185,5 @@ for a in ax:
     a.grid(True, which='both', alpha=0.3)
 ax[0].legend(fontsize=7); ax[1].legend(fontsize=7)
 fig.tight_layout()
-fig.savefig(os.path.join(vc.here, 'womersley.png'), dpi=110)
+fig.savefig(os.path.join(vc.outdir, 'womersley.png'), dpi=110)
 print('wrote womersley.md and womersley.png')

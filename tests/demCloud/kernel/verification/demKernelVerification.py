@@ -13,6 +13,10 @@ impacts, damped restitution, rolling resistance, heap angle), written to
 
 Usage (from the repository root, after `. etc/bashrc`):
     python3 tests/demCloud/kernel/verification/demKernelVerification.py [-r REPEATS] [--laws]
+                                                                        [--out DIR]
+(--out: the table and figure into DIR, not docs/verification; the long tests
+verification.demKernelVerification.published and .contactLawsVerification.published
+compare it with the committed one)
 """
 import argparse
 import os
@@ -54,6 +58,8 @@ def main():
                     help="runs per point; the fastest wall-clock time is kept")
     ap.add_argument("--laws", action="store_true",
                     help="the contact-law benchmark set (contactLawsVerification.*)")
+    ap.add_argument("--out", default=OUT,
+                    help="the folder of the .md and .png (default docs/verification)")
     args = ap.parse_args()
     exe = driver()
     fractions = LAW_FRACTIONS if args.laws else FRACTIONS
@@ -73,8 +79,8 @@ def main():
                          seconds=float(sec), steps=int(steps), measured=float(meas),
                          analytic=float(an)))
 
-    os.makedirs(OUT, exist_ok=True)
-    md = os.path.join(OUT, name + ".md")
+    os.makedirs(args.out, exist_ok=True)
+    md = os.path.join(args.out, name + ".md")
     with open(md, "w") as f:
         if args.laws:
             f.write("# Contact-law benchmark set: error against run time\n\n")
@@ -143,7 +149,7 @@ def main():
     fig.suptitle("demFoam DEM kernel verification (errors below 1e-16 drawn at 1e-16)",
                  fontsize=10)
     fig.tight_layout()
-    png = os.path.join(OUT, name + ".png")
+    png = os.path.join(args.out, name + ".png")
     fig.savefig(png, dpi=110)
     print("wrote", md, "and", png)
 
