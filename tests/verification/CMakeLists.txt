@@ -12,9 +12,9 @@ endforeach()
 
 # The long label: each sweep of the docs in full, written into a temporary folder (never over
 # the committed docs/verification files), its tables compared with the committed ones that the
-# docs cite (publishedTables.py: every numeric cell within its column's tolerance, default
-# 1e-3 relative or one unit of the last printed digit; timings are not compared), and the
-# bounds the docs state in words asserted on the fresh tables.
+# docs cite (publishedTables.py: every numeric cell as published, to its last printed digit
+# (and 1e-6 relative), counts exact, unless its column has a tolerance below; timings are not
+# compared), and the bounds the docs state in words asserted on the fresh tables.
 #   dem_published_sweep(<name> TIMEOUT <s> TABLES <x.md>... [CHECK <option>...] COMMAND <cmd>...)
 set(DEM_PUBLISHED "${CMAKE_CURRENT_SOURCE_DIR}/publishedTables.py")
 function(dem_published_sweep name)
@@ -30,7 +30,7 @@ dem_published_sweep(hagenPoiseuille TIMEOUT 1800 TABLES hagenPoiseuille.md
     COMMAND "${DEM_VERIF_PYTHON}" "${dir}/hagenPoiseuille.py")
 # "first order in the time step" (the profile error, the third order column)
 dem_published_sweep(womersley TIMEOUT 1800 TABLES womersley.md
-    CHECK --bound order#3=0.8:1.2
+    CHECK --bound "order#3=0.8:1.2"
     COMMAND "${DEM_VERIF_PYTHON}" "${dir}/womersley.py")
 dem_published_sweep(ergunBed TIMEOUT 3600 TABLES ergunBed.md
     COMMAND "${DEM_VERIF_PYTHON}" "${dir}/ergunBed.py")
@@ -39,9 +39,10 @@ dem_published_sweep(settlingParticle TIMEOUT 1800 TABLES settlingParticle.md
     CHECK --bound "terminal error=0:9e-9"
     COMMAND "${DEM_VERIF_PYTHON}" "${dir}/settlingParticle.py")
 # "in every 10 ms interval ... to 2.6e-03 W", "the liquid fraction holds the particles'
-# volume to 5e-16"; the volume error is round-off: compared to 5e-16
+# volume to 5e-16" (both bounds to the half unit of the digit printed); the volume error is
+# round-off: compared to 5e-16
 dem_published_sweep(settlingSuspension TIMEOUT 1800 TABLES settlingSuspension.md
-    CHECK --bound balance=-2.6e-3:2.6e-3 --bound "volume error=-5e-16:5e-16"
+    CHECK --bound balance=-2.65e-3:2.65e-3 --bound "volume error=-5.5e-16:5.5e-16"
           --atol "volume error=5e-16"
     COMMAND "${DEM_VERIF_PYTHON}" "${dir}/settlingSuspension.py")
 dem_published_sweep(bfcMeshVolume TIMEOUT 900 TABLES bfcMeshVolume.md

@@ -12,10 +12,13 @@ folder, and compare the tables it writes with the committed ones that the docs c
 The tables (markdown, in the order they come) must have the same headers and rows; each cell
 is split into its numbers and the text around them: the text must be equal, the numbers equal
 within the tolerance of their column: |fresh - published| <= max(rtol max(|fresh|,
-|published|), atol, one unit of the published value's last printed digit) (a rounding flip).
+|published|), atol, one unit of the published value's last printed digit) (a rounding flip);
+integers (counts: steps, cells, iterations, N) must be equal unless the column has its own
+tolerance.
 List items ('- ...', the refused steps of the kernel tables) are compared the same way.
 Options (COL: a column header, or 'header#k' for the k-th column of that name):
-    --rtol X | COL=X      relative tolerance, default 1e-3 (the scripts print 3 to 8 digits)
+    --rtol X | COL=X      relative tolerance, default 1e-6: the numbers as published, to the
+                          digits printed (3 to 4 in most tables; the kernel's 8 to 1e-6)
     --atol COL=X          absolute tolerance of a column (round-off-level quantities)
     --skip COL            a column not compared; timings are never compared: the columns
                           whose header says 'wall time', 'run time' or 'seconds'
@@ -30,6 +33,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 docs = os.path.abspath(os.path.join(here, '..', '..', 'docs', 'verification'))
 # a number, as the scripts print them (the text around it is compared as text)
 number = re.compile(r'[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?')
+integer = re.compile(r'[+-]?\d+')
 timing = re.compile(r'wall time|run time|^seconds$')
 
 
@@ -112,9 +116,14 @@ def compare(fresh, published, opts, label=None):
                     continue
                 rtol = lookup(opts['rtol'], (nth, name), opts['rtol_default'])
                 atol = lookup(opts['atol'], (nth, name), 0.0)
+                explicit = lookup(opts['rtol'], (nth, name)) is not None \
+                    or lookup(opts['atol'], (nth, name)) is not None
                 for x, y in zip(na, nb):
                     fx, fy = float(x), float(y)
-                    tol = max(rtol * max(abs(fx), abs(fy)), atol, last_digit(y) * (1 + 1e-9))
+                    if integer.fullmatch(y) and integer.fullmatch(x) and not explicit:
+                        tol = 0.0   # counts (steps, cells, iterations, N): exact
+                    else:
+                        tol = max(rtol * max(abs(fx), abs(fy)), atol, last_digit(y) * (1 + 1e-9))
                     if abs(fx - fy) > tol:
                         bad.append(f"{where} {row} column '{nth}': written {x}, published {y} "
                                    f"(difference {abs(fx - fy):.3g} > tolerance {tol:.3g})")
@@ -142,7 +151,7 @@ def bounds(fresh, opts):
 
 
 def options(argv):
-    opts = dict(rtol={}, atol={}, skip={}, bound={}, rtol_default=1e-3)
+    opts = dict(rtol={}, atol={}, skip={}, bound={}, rtol_default=1e-6)
     rest, i = [], 0
     while i < len(argv):
         a = argv[i]
