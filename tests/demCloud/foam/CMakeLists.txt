@@ -46,6 +46,15 @@ add_test(NAME demProcessorExchange.migrationStressMillion.periodic.np4
 set_tests_properties(demProcessorExchange.migrationStressMillion.periodic.np4
     PROPERTIES LABELS long PROCESSORS 2 TIMEOUT 14400
     ENVIRONMENT "MIN_MIGRATIONS=1000000;MIGRATION_MU=0;MIGRATION_SKIN=0.002")
+# Soak (issue 15): 1e7 DEM steps of an elastic gas of 300 particles on 2 processors, the
+# inventory checked at every step, the VmRSS of both ranks sampled and asserted flat after the
+# warm-up, the particle count kept, migrations all along (SOAK_STEPS=1e6 for a shorter look).
+# Estimated 10-15 min on 2 free cores (docs/performance.md: a 300-particle step ~50 us on 2
+# ranks); measured 851 steps/s with one core taken by another job (1e6 steps in 1175 s,
+# 1e7 about 3.3 h): the timeout allows that
+add_test(NAME demProcessorExchange.soak.np2 COMMAND bash "${dir}/parallel/soak.sh")
+set_tests_properties(demProcessorExchange.soak.np2
+    PROPERTIES LABELS long PROCESSORS 2 TIMEOUT 14400)
 # Every detector of the processor exchange fires on its injected fault
 add_test(NAME demProcessorExchange.faultsAreDetected.np2
     COMMAND bash "${dir}/parallel/faultInjection.sh")
