@@ -5,6 +5,8 @@
 #   runLong.sh [variant] [endTime] [nProcs]
 #     variant  base (default) | rolling (muR 0.1 for every pair, constantTorque)
 #              | weak (drive gradient 0.75 m/s2: half the default, a period twice as long)
+#              | roughWall (particle-wall friction 1.0 instead of 0.4: can the wall hold
+#                the bed's bottom layer, which slides as a block in base and rolling?)
 #     endTime  default 30.4 s: 0.4 s settling + 30 s (about 7.5 periods at G = 1.5 m/s2)
 #     nProcs   default 1; calling again with a later endTime continues the run
 # Runs go to $DEM_RUNS (default <project>/runs, git-ignored): oscillatingPipe-<variant>/.
@@ -31,7 +33,10 @@ if [ ! -d "$dir" ]; then
         rolling)
             sed -i "s/^contactModel .*/&\nrollingModel    constantTorque;/" "$cp"
             sed -i "s/mu 0.4; }/mu 0.4; muR 0.1; }/" "$cp" ;;
-        *) echo "runLong.sh: unknown variant '$variant' (base, rolling or weak)" >&2
+        roughWall)
+            sed -i "s/^\( *pipe {.*\)mu 0.4; }/\1mu 1.0; }/" "$cp"
+            grep -q "pipe {.*mu 1.0; }" "$cp" || { echo "runLong.sh: wall friction not set" >&2; exit 1; } ;;
+        *) echo "runLong.sh: unknown variant '$variant' (base, rolling, weak or roughWall)" >&2
            rm -rf "$dir"; exit 1 ;;
     esac
 fi
