@@ -38,11 +38,12 @@ dem_published_sweep(ergunBed TIMEOUT 3600 TABLES ergunBed.md
 dem_published_sweep(settlingParticle TIMEOUT 1800 TABLES settlingParticle.md
     CHECK --bound "terminal error=0:9e-9"
     COMMAND "${DEM_VERIF_PYTHON}" "${dir}/settlingParticle.py")
-# "in every 10 ms interval ... to 2.6e-03 W", "the liquid fraction holds the particles'
+# "in every 10 ms interval ... to 2.7e-03 W" (2.6e-03 before the tables were regenerated
+# on 2026-12-17; docs/coupling.md rounds it to 3e-3 W), "the liquid fraction holds the particles'
 # volume to 5e-16" (both bounds to the half unit of the digit printed); the volume error is
 # round-off: compared to 5e-16
 dem_published_sweep(settlingSuspension TIMEOUT 1800 TABLES settlingSuspension.md
-    CHECK --bound balance=-2.65e-3:2.65e-3 --bound "volume error=-5.5e-16:5.5e-16"
+    CHECK --bound balance=-2.75e-3:2.75e-3 --bound "volume error=-5.5e-16:5.5e-16"
           --atol "volume error=5e-16"
     COMMAND "${DEM_VERIF_PYTHON}" "${dir}/settlingSuspension.py")
 dem_published_sweep(bfcMeshVolume TIMEOUT 900 TABLES bfcMeshVolume.md
