@@ -63,6 +63,16 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
     if (touching_.size() < block) touching_.resize(block);
     std::uint32_t* __restrict touching = touching_.data();
     std::size_t nContacts = 0;
+    // x_a - x_b (b's periodic image): one expression for both passes
+    const auto separation = [&](const demPairSlot& s) -> vec3
+    {
+        vec3 d = x[s.a] - x[s.b];
+        if (periodic)
+        {
+            d -= vec3(s.shift[0]*L[0], s.shift[1]*L[1], s.shift[2]*L[2]);
+        }
+        return d;
+    };
     for (std::size_t k0 = 0; k0 < np; k0 += block)
     {
         const std::size_t k1 = std::min(np, k0 + block);
@@ -71,11 +81,7 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
         {
             demPairSlot& s = slots[k];
             const std::uint32_t a = s.a, b = s.b;
-            vec3 d = x[a] - x[b];
-            if (periodic)
-            {
-                d -= vec3(s.shift[0]*L[0], s.shift[1]*L[1], s.shift[2]*L[2]);
-            }
+            const vec3 d = separation(s);
             const double R = r[a] + r[b];
             const bool inContact = std::isless(d.squaredNorm(), R*R);
             s.hasHist &= std::uint8_t(inContact);
@@ -88,12 +94,7 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
             const std::size_t k = touching[j];
             demPairSlot& s = slots[k];
             const std::uint32_t a = s.a, b = s.b;
-            // the same expressions as in the filter: the same bits
-            vec3 d = x[a] - x[b];
-            if (periodic)
-            {
-                d -= vec3(s.shift[0]*L[0], s.shift[1]*L[1], s.shift[2]*L[2]);
-            }
+            const vec3 d = separation(s);   // as in the filter: the same bits
             const double R = r[a] + r[b];
             const double d2 = d.squaredNorm();
             const double dist = std::sqrt(d2);
