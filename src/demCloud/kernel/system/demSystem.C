@@ -313,7 +313,8 @@ std::size_t Foam::dem::demSystem::memoryBytes() const
         + pairKeys_.capacity()*sizeof(pairKeys_[0])
         + (planeSlots_.capacity() + cylSlots_.capacity())*sizeof(wallSlot)
         + (planeKeys_.capacity() + cylKeys_.capacity())*sizeof(planeKeys_[0])
-        + x0_.capacity()*sizeof(vec3)
+        + (x0_.capacity() + vEnd_.capacity() + wEnd_.capacity())*sizeof(vec3)
+        + (kickV_.capacity() + kickW_.capacity())*sizeof(kickFactorMemo)
         + search_.memoryBytes()
         + (triCand_.capacity() + triCandStart_.capacity() + triCandParticle_.capacity()
           + triCandSurface_.capacity())*sizeof(std::uint32_t);

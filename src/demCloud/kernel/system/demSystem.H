@@ -97,6 +97,12 @@ struct contactSprings
     unsigned char has = 0;
 };
 
+//- A kick factor (1 - exp(-beta h/m))/beta and the (beta, m) it is for
+struct kickFactorMemo
+{
+    double beta, m, k;
+};
+
 class demSystem
 {
 public:
@@ -161,6 +167,12 @@ private:
     std::vector<vec3> x0_;     //!< positions at the last build
     std::vector<vec3> vEnd_;   //!< predicted end-of-step velocity (dashpots)
     std::vector<vec3> wEnd_;   //!< predicted end-of-step angular velocity
+    //- The drag kicks' factors per particle, with the (beta, m) they were
+    //  computed from: the coupling changes beta once per fluid step, the
+    //  kicks use it three times per sub-step
+    std::vector<kickFactorMemo> kickV_;   //!< translation: (beta, m)
+    std::vector<kickFactorMemo> kickW_;   //!< rotation: (beta_r, I)
+    double kickH_ = 0;              //!< the half step the factors are for
     double skin_ = 0;
     double dt_ = 0;            //!< requested step
     double dtSub_ = 0;         //!< sub-step actually integrated

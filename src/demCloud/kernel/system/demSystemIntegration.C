@@ -11,6 +11,7 @@ Description
 #include "demErrors.H"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace
@@ -25,6 +26,23 @@ namespace
 inline double kickFactor(double h, double m, double beta)
 {
     return beta > 0 ? -std::expm1(-beta*h/m)/beta : h/m;
+}
+
+// kickFactor(h, m, beta) from the memo when (beta, m) are those it holds
+// (the same function of the same numbers: the same bits); the memo's h is
+// checked by the caller
+inline double memoKickFactor
+(
+    Foam::dem::kickFactorMemo& e, double h, double m, double beta
+)
+{
+    if (e.beta != beta || e.m != m)
+    {
+        e.beta = beta;
+        e.m = m;
+        e.k = kickFactor(h, m, beta);
+    }
+    return e.k;
 }
 
 // k (f + beta (u - v)) with the factor k of this particle's half kick
@@ -78,6 +96,7 @@ double halfKickDrift
 (
     Foam::dem::demParticles& P, Foam::dem::vec3* __restrict vEnd,
     Foam::dem::vec3* __restrict wEnd, const Foam::dem::vec3* __restrict x0,
+    Foam::dem::kickFactorMemo* __restrict kv0, Foam::dem::kickFactorMemo* __restrict kw0,
     bool track, double h, double dt, std::size_t& tooFast
 )
 {
@@ -103,8 +122,10 @@ double halfKickDrift
             continue;
         }
         // one factor per particle for the kick and the prediction
-        const double kv = kickFactor(h, m[i], Drag ? P.dragCoeff[i] : 0.0);
-        const double kw = kickFactor(h, I[i], Drag ? P.rotDragCoeff[i] : 0.0);
+        const double kv = Drag
+            ? memoKickFactor(kv0[i], h, m[i], P.dragCoeff[i]) : kickFactor(h, m[i], 0.0);
+        const double kw = Drag
+            ? memoKickFactor(kw0[i], h, I[i], P.rotDragCoeff[i]) : kickFactor(h, I[i], 0.0);
         if (Drag)
         {
             const vec3 dv = kick(P, i, kv);
@@ -158,7 +179,8 @@ template<bool Drag>
 void predictEnd
 (
     const Foam::dem::demParticles& P, Foam::dem::vec3* __restrict vEnd,
-    Foam::dem::vec3* __restrict wEnd, double h
+    Foam::dem::vec3* __restrict wEnd, Foam::dem::kickFactorMemo* __restrict kv0,
+    Foam::dem::kickFactorMemo* __restrict kw0, double h
 )
 {
     using Foam::dem::vec3;
@@ -173,8 +195,9 @@ void predictEnd
     {
         if (Drag)
         {
-            vEnd[i] = v[i] + kick(P, i, kickFactor(h, m[i], P.dragCoeff[i]));
-            wEnd[i] = w[i] + spinKick(P, i, kickFactor(h, I[i], P.rotDragCoeff[i]));
+            vEnd[i] = v[i] + kick(P, i, memoKickFactor(kv0[i], h, m[i], P.dragCoeff[i]));
+            wEnd[i] = w[i]
+                + spinKick(P, i, memoKickFactor(kw0[i], h, I[i], P.rotDragCoeff[i]));
         }
         else
         {
@@ -187,7 +210,11 @@ void predictEnd
 // The second half kick of the owned particles; true if a state is not finite
 // (checked only when asked)
 template<bool Drag>
-bool halfKick(Foam::dem::demParticles& P, double h, bool checkFinite)
+bool halfKick
+(
+    Foam::dem::demParticles& P, Foam::dem::kickFactorMemo* __restrict kv0,
+    Foam::dem::kickFactorMemo* __restrict kw0, double h, bool checkFinite
+)
 {
     using Foam::dem::vec3;
     const std::size_t N = P.size();
@@ -205,13 +232,13 @@ bool halfKick(Foam::dem::demParticles& P, double h, bool checkFinite)
         if (ghost[i]) continue;
         if (Drag)
         {
-            const vec3 dv = kick(P, i, kickFactor(h, m[i], P.dragCoeff[i]));
+            const vec3 dv = kick(P, i, memoKickFactor(kv0[i], h, m[i], P.dragCoeff[i]));
             if (P.dragCoeff[i] > 0)
             {
                 P.dragImpulse[i] += m[i]*dv - h*f[i];
             }
             v[i] += dv;
-            w[i] += spinKick(P, i, kickFactor(h, I[i], P.rotDragCoeff[i]));
+            w[i] += spinKick(P, i, memoKickFactor(kw0[i], h, I[i], P.rotDragCoeff[i]));
         }
         else
         {
@@ -239,10 +266,27 @@ void Foam::dem::demSystem::substep()
     wEnd_.resize(N);
     const bool track = !needRebuild_ && x0_.size() == N;
     const bool drag = anyFluidDrag(P);
+    // the memo holds factors of one half step; an entry whose (beta, m) differ
+    // from its particle's (another particle after a migration) is recomputed
+    const auto sizeKickMemo = [&]()
+    {
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        if (kickH_ != h)
+        {
+            kickV_.clear();
+            kickW_.clear();
+            kickH_ = h;
+        }
+        kickV_.resize(P.size(), kickFactorMemo{nan, nan, 0});
+        kickW_.resize(P.size(), kickFactorMemo{nan, nan, 0});
+    };
+    if (drag) sizeKickMemo();
     std::size_t tooFast = N;
     const double maxDisp2 = drag
-        ? halfKickDrift<true>(P, vEnd_.data(), wEnd_.data(), x0_.data(), track, h, dt, tooFast)
-        : halfKickDrift<false>(P, vEnd_.data(), wEnd_.data(), x0_.data(), track, h, dt, tooFast);
+        ? halfKickDrift<true>(P, vEnd_.data(), wEnd_.data(), x0_.data(), kickV_.data(),
+            kickW_.data(), track, h, dt, tooFast)
+        : halfKickDrift<false>(P, vEnd_.data(), wEnd_.data(), x0_.data(), nullptr, nullptr,
+            track, h, dt, tooFast);
     if (tooFast < N)
     {
         const std::size_t i = tooFast;
@@ -279,19 +323,21 @@ void Foam::dem::demSystem::substep()
         wEnd_.resize(P.size());
         if (drag || anyFluidDrag(P))
         {
-            predictEnd<true>(P, vEnd_.data(), wEnd_.data(), h);
+            sizeKickMemo();
+            predictEnd<true>(P, vEnd_.data(), wEnd_.data(), kickV_.data(), kickW_.data(), h);
         }
         else
         {
-            predictEnd<false>(P, vEnd_.data(), wEnd_.data(), h);
+            predictEnd<false>(P, vEnd_.data(), wEnd_.data(), nullptr, nullptr, h);
         }
     }
     computeForces(dt);
     // the coupling sets drag only between steps, but migrated particles carry theirs
     const bool dragEnd = drag || (exchange_ && anyFluidDrag(P));
+    if (dragEnd) sizeKickMemo();
     const bool bad = dragEnd
-        ? halfKick<true>(P, h, settings_.checkFinite)
-        : halfKick<false>(P, h, settings_.checkFinite);
+        ? halfKick<true>(P, kickV_.data(), kickW_.data(), h, settings_.checkFinite)
+        : halfKick<false>(P, nullptr, nullptr, h, settings_.checkFinite);
     const std::size_t Nend = P.size();
     if (bad)
     {
