@@ -127,7 +127,7 @@ void Foam::demVoidFraction::update
         return point(y[0], y[1], y[2]);
     };
     static const scalar s = 0.75/std::sqrt(3.0);
-    static const vector offsets[15] =
+    static const vector offsets[nSamples] =
     {
         vector(0, 0, 0),
         vector(0.75, 0, 0), vector(-0.75, 0, 0), vector(0, 0.75, 0),
@@ -148,23 +148,34 @@ void Foam::demVoidFraction::update
     std::vector<scalar> sum(N, 0);
     std::vector<bool> publish(N, false);
     std::vector<label> centre(N, -1);
-    // the cell of the last update is tried first: particles move less than
-    // a cell per fluid step, and the tree search costs far more than a test
-    std::unordered_map<dem::particleId, label> lastCell;
-    lastCell.swap(lastCell_);
-    lastCell_.reserve(N);
-    auto findCell = [&](const point& y, const label guess)
+    // the cells of the last update are tried first, then the centre's cell
+    // (for the other sample points), then the tree: a guess is taken only if
+    // the point lies in it, so the cell found is the tree's
+    std::unordered_map<dem::particleId, std::array<label, nSamples>> lastCells;
+    lastCells.swap(lastCells_);
+    lastCells_.reserve(N);
+    auto findCell = [&](const point& y, const label guess, const label guess2)
     {
-        return guess >= 0 && mesh_.pointInCell(y, guess, polyMesh::CELL_TETS)
-            ? guess : mesh_.findCell(y, polyMesh::CELL_TETS);
+        if (guess >= 0 && mesh_.pointInCell(y, guess, polyMesh::CELL_TETS)) return guess;
+        if (guess2 >= 0 && guess2 != guess && mesh_.pointInCell(y, guess2, polyMesh::CELL_TETS))
+        {
+            return guess2;
+        }
+        return mesh_.findCell(y, polyMesh::CELL_TETS);
     };
+    std::array<label, nSamples> none;
+    none.fill(-1);
     for (std::size_t i = 0; i < N; ++i)
     {
         const point x = located(P.x[i]);
-        const auto last = lastCell.find(P.id[i]);
-        const label c0 = findCell(x, last == lastCell.end() ? -1 : last->second);
+        const auto last = lastCells.find(P.id[i]);
+        const std::array<label, nSamples>& guess =
+            last == lastCells.end() ? none : last->second;
+        std::array<label, nSamples>& found =
+            lastCells_.emplace(P.id[i], none).first->second;
+        const label c0 = findCell(x, guess[0], -1);
         centre[i] = c0;
-        if (c0 >= 0 && !P.ghost[i]) lastCell_.emplace(P.id[i], c0);
+        found[0] = c0;
         if (!P.ghost[i] && c0 < 0)
         {
             FatalErrorInFunction
@@ -207,11 +218,13 @@ void Foam::demVoidFraction::update
         else
         {
             // one raw weight per sample point found in this processor's cells
-            for (const vector& o : offsets)
+            for (int j = 0; j < nSamples; ++j)
             {
+                const vector& o = offsets[j];
                 const point xs =
                     located(P.x[i] + P.radius[i]*dem::vec3(o.x(), o.y(), o.z()));
-                const label c = o == vector::zero ? c0 : findCell(xs, c0);
+                const label c = j == 0 ? c0 : findCell(xs, guess[j], c0);
+                found[j] = c;
                 if (c < 0) continue;
                 label k = first;
                 while (k < cell_.size() && cell_[k] != c) ++k;
@@ -242,14 +255,14 @@ void Foam::demVoidFraction::update
             // sample points found on no processor (outside the mesh, e.g.
             // through a wall the particle overlaps) count for the centre
             // cell, which the owner holds
-            const scalar missing = 15 - sum[i];
+            const scalar missing = nSamples - sum[i];
             if (!P.ghost[i] && missing > 0.5)
             {
                 label k = start_[i];
                 while (k < start_[i + 1] && cell_[k] != centre[i]) ++k;
                 weight_[k] += missing;   // the centre point is always local
             }
-            total = 15;
+            total = nSamples;
         }
         for (label k = start_[i]; k < start_[i + 1]; ++k)
         {

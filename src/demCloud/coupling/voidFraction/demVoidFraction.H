@@ -41,6 +41,7 @@ SourceFiles
 #include "DynamicList.H"
 #include "HashSet.H"
 
+#include <array>
 #include <unordered_map>
 #include "demParticles.H"
 #include "demNeighbourSearch.H"
@@ -69,8 +70,14 @@ private:
     //- Gaussian kernel radius [m] (gaussian only)
     scalar kernelRadius_;
 
-    //- Cell of each own particle at the last update (first guess)
-    std::unordered_map<dem::particleId, label> lastCell_;
+    //- Number of sample points of the divided model (centre first)
+    static constexpr int nSamples = 15;
+
+    //- Cells of each particle's sample points (ghosts included) at the last
+    //  update, -1 where none was found here: the first guesses of the next
+    //  (a particle moves less than a cell per fluid step, and a tree search
+    //  costs many point-in-cell tests)
+    std::unordered_map<dem::particleId, std::array<label, nSamples>> lastCells_;
 
     //- Work lists of the gaussian search
     DynamicList<label> front_;
