@@ -6,6 +6,8 @@
 #     case     H-N3A3 | H-N6A3 | I-N3A3 | I-N6A3 | H-N6A3-air (demPimpleFoam, one-way, in air)
 #     seed     demInsertParticles' insertion/seed
 #     variant  base (default) | wallMu0.1 | wallMu0.8 | wallE0.5 | rolling | hertz
+#              | fineSteps (sub-steps for t_c/20 instead of t_c/10: 6 instead of 3 per 1e-5 s)
+#              | noSubSteps (the reference's dt = 1e-5 s as it stands: 4.6 steps per contact)
 #     revolutions after the 0.5 s settling (default 100); calling again with more
 #     revolutions continues the run from its last written time
 #   runLong.sh <case> <seed> [variant] [revolutions] pathlines
@@ -70,6 +72,13 @@ PY
         sed -i "s/mu 0.4; }/mu 0.4; muR 0.1; }/" $cpc ;;
     hertz)
         sed -i "s/^contactModel .*/contactModel    hertzMindlin;/; s/ kn 5.0e4;//" $cpc ;;
+    fineSteps)
+        sed -i "s/^timeStepRatio .*/timeStepRatio   20;/" $cpc
+        grep -q "^timeStepRatio   20;" $cpc || { echo "runLong.sh: timeStepRatio not set" >&2; exit 1; } ;;
+    noSubSteps)
+        # the stability check asks for t_c/10 unless the ratio is lowered: t_c/4 admits 1e-5 s
+        sed -i "s/^autoSubStep .*/autoSubStep     no;/; s/^timeStepRatio .*/timeStepRatio   4;/" $cpc
+        grep -q "^autoSubStep     no;" $cpc || { echo "runLong.sh: autoSubStep not set" >&2; exit 1; } ;;
     *) echo "unknown variant $variant" >&2; exit 1 ;;
 esac
 touch .setupDone
