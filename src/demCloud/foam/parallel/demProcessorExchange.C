@@ -521,6 +521,8 @@ void Foam::demProcessorExchange::migrate
             }
         }
     }
+    std::unordered_map<dem::particleId, label> lastCell;
+    lastCell.swap(lastCell_);
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         if (P.ghost[i]) continue;
@@ -530,7 +532,19 @@ void Foam::demProcessorExchange::migrate
         periodic.wrap(P.x[i]);
         if (!all && !nearPatch_[i]) continue;
         const point x(P.x[i][0], P.x[i][1], P.x[i][2]);
-        if (mesh_.findCell(x, polyMesh::CELL_TETS) < 0) leaving.append(label(i));
+        // in its cell of the last test (most are): in the local cells
+        const auto last = lastCell.find(P.id[i]);
+        label c = last != lastCell.end()
+            && mesh_.pointInCell(x, last->second, polyMesh::CELL_TETS) ? last->second : -1;
+        if (c < 0) c = mesh_.findCell(x, polyMesh::CELL_TETS);
+        if (c < 0)
+        {
+            leaving.append(label(i));
+        }
+        else
+        {
+            lastCell_.emplace(P.id[i], c);
+        }
     }
     std::vector<std::vector<dem::historyRecord>> histories;
     if (leaving.size()) s.historyByParticle(histories);

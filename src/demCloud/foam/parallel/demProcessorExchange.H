@@ -59,6 +59,7 @@ SourceFiles
 #include "demNeighbourComms.H"
 
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 namespace Foam
@@ -112,6 +113,10 @@ class demProcessorExchange
         //- Per storage index at the last rebuild: within the halo width of a
         //  processor patch (the only candidates for emigration)
         std::vector<char> nearPatch_;
+
+        //- The cell of each own particle tested at the last rebuild: the
+        //  first guess of the next (a point-in-cell test, not a tree search)
+        std::unordered_map<dem::particleId, label> lastCell_;
 
         //- Storage size at the end of the last rebuild (-1: none yet); a
         //  different size (particles added or removed in between) makes the

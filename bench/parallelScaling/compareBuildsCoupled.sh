@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Two builds of demPimpleFoam (e.g. before and after a change) on the oscillating pipe,
+# serially and on 2 ranks, interleaved (old 1, new 1, old 2, new 2, ...); the fastest of R
+# rounds of each, wall seconds of the solver process including its start.
+#
+# Usage: bench/parallelScaling/compareBuildsCoupled.sh OLD_PLATFORM_DIR NEW_PLATFORM_DIR [R] [CASE]
+#   *_PLATFORM_DIR: a platforms/linux64GccDPInt32Opt folder (bin/demPimpleFoam and lib/)
+#   CASE: a pipe prepared by `parallelScaling.py --scenes pipe --keep DIR` (DIR/pipe, with
+#         np2.processor*); without it, that preparation runs first (a few minutes)
+# As root the timed runs are SCHED_FIFO (chrt -f 50), as in parallelScaling.py --realtime.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+. "$root/etc/bashrc"
+[ $# -ge 2 ] || { sed -n 2,9p "$0"; exit 2; }
+old=$(cd "$1" && pwd); new=$(cd "$2" && pwd); R=${3:-3}; case=${4:-}
+if [ -z "$case" ]; then
+    work=$(mktemp -d /tmp/demBench-coupled-XXXXXX)
+    python3 "$root/bench/parallelScaling/parallelScaling.py" --scenes pipe --repeat 1 \
+        --no-liggghts --keep "$work" > "$work/log.prepare"
+    case=$work/pipe
+fi
+cd "$case"
+[ -d np2.processor0 ] && [ -d np2.processor1 ] || { echo "no np2.processor* in $case" >&2; exit 1; }
+start=$(foamDictionary -entry startTime -value system/controlDict)
+rt=(); [ "$(id -u)" = 0 ] && rt=(chrt -f 50)
+clean() {   # the window's later times, and the 2-rank decomposition from its copy
+    for d in . processor0 processor1; do
+        [ -d "$d" ] || continue
+        for t in "$d"/[0-9]*; do
+            [[ -d "$t" && ${t##*/} =~ ^[0-9.e+-]+$ ]] || continue
+            python3 -c "import sys; sys.exit(0 if float('${t##*/}') > $start + 1e-9 else 1)" \
+                && rm -rf "$t"
+        done
+    done
+    rm -rf processor0 processor1
+    cp -a np2.processor0 processor0; cp -a np2.processor1 processor1
+}
+run() {     # platform nprocs -> seconds
+    clean
+    local t0 t1
+    t0=$(date +%s.%N)
+    if [ "$2" = 1 ]; then
+        LD_LIBRARY_PATH="$1/lib:$LD_LIBRARY_PATH" "${rt[@]}" "$1/bin/demPimpleFoam" > log.compare 2>&1
+    else
+        "${rt[@]}" mpirun -np "$2" -x LD_LIBRARY_PATH="$1/lib:$LD_LIBRARY_PATH" \
+            "$1/bin/demPimpleFoam" -parallel > log.compare 2>&1
+    fi
+    t1=$(date +%s.%N)
+    python3 -c "print('%.3f' % ($t1 - $t0))"
+}
+declare -A T
+for ((k = 0; k < R; ++k)); do
+    for np in 1 2; do
+        for b in old new; do
+            dir=$old; [ $b = new ] && dir=$new
+            s=$(run "$dir" $np)
+            T[$b$np]="${T[$b$np]:-} $s"
+            echo "round $((k + 1)): $b, $np rank(s): $s s"
+        done
+    done
+done
+python3 - "${T[old1]}" "${T[new1]}" "${T[old2]}" "${T[new2]}" <<'PY'
+import sys
+o1, n1, o2, n2 = ([float(x) for x in a.split()] for a in sys.argv[1:])
+f = lambda a: "%.2f s (spread %.0f %%)" % (min(a), 100 * (max(a) / min(a) - 1))
+print("| build | serial | 2 ranks | speed-up |\n|---|---:|---:|---:|")
+print("| old | %s | %s | %.2f |" % (f(o1), f(o2), min(o1) / min(o2)))
+print("| new | %s | %s | %.2f |" % (f(n1), f(n2), min(n1) / min(n2)))
+print("new/old: serial %.3f, 2 ranks %.3f (time ratio)" % (min(n1) / min(o1), min(n2) / min(o2)))
+PY
