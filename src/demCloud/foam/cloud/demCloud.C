@@ -7,6 +7,7 @@
 #include "cloud.H"
 #include "OSspecific.H"
 #include "demSpeciesDict.H"
+#include "demUnusedEntries.H"
 #include "demWallPatches.H"
 #include "uniformDimensionedFields.H"
 #include "Time.H"
@@ -296,35 +297,13 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     }
     const HashTable<label> materials = readDemWallMaterials(dict_, table);
     readDemWallPairTable(dict_, materials, table);
-    if (table.options().rolling == dem::rollingModelType::none)
-    {
-        bool muR = false;
-        for (const auto& s : species_) muR = muR || s.rollingFriction > 0;
-        for (label w = 0; w < table.nWallMaterials(); ++w)
-        {
-            muR = muR || table.wall(w).rollingFriction > 0;
-        }
-        if (muR)
-        {
-            WarningInFunction
-                << "muR is given but 'rollingModel' is none in " << dict_.objectPath()
-                << ": no rolling resistance acts (allowed: none constantTorque epsd)"
-                << endl;
-        }
-    }
-
     system_.reset(new dem::demSystem(table, readSettings()));
-    if (system_->model() == dem::contactModelType::hertzMindlin)
-    {
-        for (const auto& s : species_)
-        {
-            if (s.kn)
-            {
-                Info<< "demCloud " << cloudName_ << ": species " << s.name.c_str()
-                    << ": kn is not used by hertzMindlin (E and nu set the contact)" << endl;
-            }
-        }
-    }
+    // entries the selected models do not read: reported, not fatal
+    reportDemUnusedEntries
+    (
+        dict_, cloudName_,
+        findDemUnusedEntries(dict_, table, system_->model(), Pstream::parRun())
+    );
 
     wallMotions_ = addDemWallPatches(mesh_, dict_, materials, system_->walls());
     applyDemWallMotions(wallMotions_, mesh_.time().value(), system_->walls());

@@ -8,6 +8,8 @@
 #include "IFstream.H"
 #include "OSspecific.H"
 
+#include <sstream>
+
 using namespace Foam;
 
 namespace
@@ -72,6 +74,57 @@ TEST(demCloud, badCaseInputNamesFileKeywordAndAllowedValues)
         EXPECT_NE(msg.find(b.expect), std::string::npos) << b.key << ": " << msg;
         EXPECT_NE(msg.find("demCloudProperties"), std::string::npos) << msg;
     }
+}
+
+
+TEST(demCloud, unusedEntriesAreReportedAtStartUp)
+{
+    auto c = demTest::meshedDemBox();
+    ASSERT_EQ(c->run("demInsertParticles"), 0);
+    // the fixture gives E beside kn (linear law); muR without a rolling model
+    ASSERT_EQ(c->run("sed -i 's|^\\( *mu  *0.4;\\)|\\1 muR 0.1;|' constant/demCloudProperties"), 0);
+    std::ostringstream os;
+    std::streambuf* old = std::cout.rdbuf(os.rdbuf());
+    {
+        demCloud cloud(c->mesh());
+    }
+    std::cout.rdbuf(old);
+    const std::string out = os.str();
+    for (const char* line :
+    {
+        "species N3: 'E' is not used (contactModel linearSpringDashpot",
+        "wallMaterials acrylic: 'E' is not used (contactModel linearSpringDashpot",
+        "species A3: 'muR' is not used (rollingModel none",
+        "wallMaterials acrylic: 'muR' is not used (rollingModel none",
+    })
+    {
+        EXPECT_NE(out.find(line), std::string::npos) << line << " missing in:\n" << out;
+    }
+    EXPECT_NE(out.find("constant/demCloudProperties"), std::string::npos) << out;
+}
+
+
+TEST(demCloud, knUnderHertzMindlinIsReportedAtStartUp)
+{
+    auto c = demTest::meshedDemBox();
+    ASSERT_EQ(c->run("demInsertParticles"), 0);
+    setEntry(*c, "contactModel", "hertzMindlin");
+    std::ostringstream os;
+    std::streambuf* old = std::cout.rdbuf(os.rdbuf());
+    {
+        demCloud cloud(c->mesh());
+    }
+    std::cout.rdbuf(old);
+    const std::string out = os.str();
+    for (const char* line :
+    {
+        "species N3: 'kn' is not used (contactModel hertzMindlin",
+        "wallMaterials acrylic: 'kn' is not used (contactModel hertzMindlin",
+    })
+    {
+        EXPECT_NE(out.find(line), std::string::npos) << line << " missing in:\n" << out;
+    }
+    EXPECT_EQ(out.find("'E' is not used"), std::string::npos) << out;
 }
 
 

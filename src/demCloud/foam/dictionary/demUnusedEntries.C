@@ -1,0 +1,241 @@
+/*---------------------------------------------------------------------------*\
+    demFoam: CFD-DEM for OpenFOAM v1912
+    License: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "demUnusedEntries.H"
+
+#include <map>
+#include <set>
+#include <utility>
+
+namespace
+{
+using namespace Foam;
+
+//- The keywords each wallPairs entry gives, by (wall material, species)
+//  (entries readDemWallPairTable refuses do not get here)
+std::map<std::pair<int, int>, std::set<std::string>> wallPairKeys
+(
+    const dictionary& cloudDict,
+    const dem::demSpeciesTable& table
+)
+{
+    std::map<std::pair<int, int>, std::set<std::string>> keys;
+    const dictionary* pairs = cloudDict.findDict("wallPairs");
+    if (!pairs) return keys;
+    for (const entry& e : *pairs)
+    {
+        if (!e.isDict()) continue;
+        const std::string key = e.keyword();
+        const auto dash = key.find('-');
+        if (dash == std::string::npos) continue;
+        int w = -1, s = -1;
+        for (int k = 0; k < table.nWallMaterials(); ++k)
+        {
+            if (table.wall(k).name == key.substr(0, dash)) w = k;
+        }
+        for (int k = 0; k < table.nSpecies(); ++k)
+        {
+            if (table.species(k).name == key.substr(dash + 1)) s = k;
+        }
+        if (w < 0 || s < 0) continue;
+        for (const entry& k : e.dict()) keys[{w, s}].insert(k.keyword());
+    }
+    return keys;
+}
+
+} // End anonymous namespace
+
+
+std::vector<Foam::demUnusedEntry> Foam::findDemUnusedEntries
+(
+    const dictionary& cloudDict,
+    const dem::demSpeciesTable& table,
+    dem::contactModelType model,
+    bool parallel
+)
+{
+    using dem::contactModelType;
+    using dem::rollingModelType;
+    std::vector<demUnusedEntry> unused;
+    const dem::contactOptions& opt = table.options();
+    const bool linear = model == contactModelType::linearSpringDashpot;
+    const bool noRolling = opt.rolling == rollingModelType::none;
+    const int nS = table.nSpecies();
+    const int nW = table.nWallMaterials();
+    const auto pairKeys = wallPairKeys(cloudDict, table);
+    auto pairGives = [&](int w, int s, const char* key)
+    {
+        const auto it = pairKeys.find({w, s});
+        return it != pairKeys.end() && it->second.count(key) > 0;
+    };
+    auto add = [&](const std::string& scope, const char* key, const std::string& reason)
+    {
+        unused.push_back({scope, key, reason});
+    };
+
+    // The linear law's kn of each pair without E (demSpecies.C mix, mixWall)
+    auto speciesPairKn = [&](int i, int j)
+    {
+        return table.species(i).kn && table.species(j).kn;
+    };
+    auto wallPairKn = [&](int w, int i)
+    {
+        return pairGives(w, i, "kn") || table.wall(w).kn || table.species(i).kn;
+    };
+    bool everyPairKn = true;
+    for (int i = 0; i < nS; ++i)
+    {
+        for (int j = i; j < nS; ++j) everyPairKn = everyPairKn && speciesPairKn(i, j);
+        for (int w = 0; w < nW; ++w) everyPairKn = everyPairKn && wallPairKn(w, i);
+    }
+
+    const std::string lsd = "contactModel linearSpringDashpot";
+    const std::string hm = "contactModel hertzMindlin";
+    const std::string noneRoll = "rollingModel none: no rolling resistance acts";
+
+    const dictionary& speciesDict = cloudDict.subDict("species");
+    for (int i = 0; i < nS; ++i)
+    {
+        const dem::speciesParams& s = table.species(i);
+        const dictionary& d = speciesDict.subDict(s.name);
+        const std::string scope = "species " + s.name;
+        if (!linear && d.found("kn"))
+        {
+            add(scope, "kn", hm + " takes its stiffness from E and nu");
+        }
+        if (linear && d.found("E"))
+        {
+            // E enters a pair only through a derived kn, or through
+            // kt/kn = 4 G*/E* when the partner's nu differs
+            bool used = false;
+            for (int j = 0; j < nS; ++j)
+            {
+                used = used || !speciesPairKn(i, j)
+                    || table.species(j).poissonRatio != s.poissonRatio;
+            }
+            for (int w = 0; w < nW; ++w)
+            {
+                used = used || !wallPairKn(w, i)
+                    || (!table.wall(w).rigid && table.wall(w).poissonRatio != s.poissonRatio);
+            }
+            if (!used)
+            {
+                add(scope, "E", lsd + ": kn is given for every pair of this species; "
+                    "E only derives kn where none is given, and kt/kn follows from nu");
+            }
+        }
+        if (noRolling && d.found("muR")) add(scope, "muR", noneRoll);
+    }
+
+    const dictionary& matDict = cloudDict.subDict("wallMaterials");
+    for (int w = 0; w < nW; ++w)
+    {
+        const dem::wallMaterial& m = table.wall(w);
+        const dictionary& d = matDict.subDict(m.name);
+        const std::string scope = "wallMaterials " + m.name;
+        if (m.rigid)
+        {
+            for (const char* key : {"E", "nu"})
+            {
+                if (d.found(key)) add(scope, key, "rigid yes: a rigid wall has no compliance");
+            }
+        }
+        if (d.found("kn"))
+        {
+            bool used = false;
+            for (int i = 0; i < nS; ++i) used = used || !pairGives(w, i, "kn");
+            if (!linear)
+            {
+                add(scope, "kn", hm + " takes its stiffness from E and nu");
+            }
+            else if (!used)
+            {
+                add(scope, "kn", "a wallPairs entry gives kn for every species");
+            }
+        }
+        if (linear && !m.rigid && d.found("E"))
+        {
+            bool used = false;
+            for (int i = 0; i < nS; ++i)
+            {
+                used = used || !wallPairKn(w, i)
+                    || m.poissonRatio != table.species(i).poissonRatio;
+            }
+            if (!used)
+            {
+                add(scope, "E", lsd + ": kn is given for every pair of this wall; "
+                    "E only derives kn where none is given, and kt/kn follows from nu");
+            }
+        }
+        // the wall's e, mu, muR: by wallPairRule, unless a wallPairs entry wins
+        for (const char* key : {"e", "mu", "muR"})
+        {
+            if (!d.found(key)) continue;
+            if (std::string(key) == "muR" && noRolling)
+            {
+                add(scope, key, noneRoll);
+                continue;
+            }
+            if (opt.wallRule == dem::wallPairRule::species)
+            {
+                add(scope, key, "wallPairRule species: the particle-wall pairs take the species' value");
+                continue;
+            }
+            bool used = false;
+            for (int i = 0; i < nS; ++i) used = used || !pairGives(w, i, key);
+            if (!used) add(scope, key, "a wallPairs entry gives it for every species");
+        }
+    }
+
+    for (const auto& p : pairKeys)
+    {
+        const std::string scope =
+            "wallPairs " + table.wall(p.first.first).name + "-"
+          + table.species(p.first.second).name;
+        if (!linear && p.second.count("kn")) add(scope, "kn", hm + " takes its stiffness from E and nu");
+        if (noRolling && p.second.count("muR")) add(scope, "muR", noneRoll);
+    }
+
+    // Top-level entries that only some choices read
+    if (cloudDict.found("rollingDampingRatio") && opt.rolling != rollingModelType::epsd)
+    {
+        add("", "rollingDampingRatio", "rollingModel " + dem::rollingModelName(opt.rolling)
+            + ": only epsd has a rolling dashpot");
+    }
+    if (linear && everyPairKn && cloudDict.found("characteristicVelocity"))
+    {
+        add("", "characteristicVelocity", lsd + ": kn is given for every pair; "
+            "it only derives kn from E");
+    }
+    if (cloudDict.found("skinFactor") && cloudDict.getOrDefault<scalar>("skin", 0) > 0)
+    {
+        add("", "skinFactor", "skin > 0 is the Verlet skin");
+    }
+    if (!parallel)
+    {
+        for (const char* key : {"haloWidth", "checkParticlesEveryStep"})
+        {
+            if (cloudDict.found(key)) add("", key, "a serial run has no processor exchange");
+        }
+    }
+    return unused;
+}
+
+
+void Foam::reportDemUnusedEntries
+(
+    const dictionary& cloudDict,
+    const word& cloudName,
+    const std::vector<demUnusedEntry>& unused
+)
+{
+    for (const demUnusedEntry& u : unused)
+    {
+        Info<< "demCloud " << cloudName << ": unused entry in " << cloudDict.name() << ": "
+            << (u.scope.empty() ? std::string() : u.scope + ": ").c_str()
+            << "'" << u.keyword.c_str() << "' is not used (" << u.reason.c_str() << ")"
+            << endl;
+    }
+}
