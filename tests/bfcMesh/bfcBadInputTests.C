@@ -307,6 +307,20 @@ TEST(bfcBadInput, unknownAttractionFace)
 }
 
 
+TEST(bfcBadInput, misspeltAttractionKeywordIsRefused)
+{
+    // a misspelt 'decay' would silently take the default 5
+    const std::string msg = generate(bfcTest::twoBoxes
+    (
+        "left  { vertices (0 1 2 3 6 7 8 9); cells (4 4 4);"
+        " attraction { a { face xMin; amplitude 0.1; decya 2; } } }\n"
+        "right { vertices (1 4 5 2 7 10 11 8); cells (4 4 4); }\n"
+    ));
+    EXPECT_HAS(msg, "block left attraction a: unknown keyword 'decya' (did you mean 'decay'?)");
+    EXPECT_HAS(msg, "valid keywords: face amplitude decay");
+}
+
+
 TEST(bfcBadInput, divergenceIsReportedNotWritten)
 {
     std::string t = bfcTest::oGrid(6, 4, 4);

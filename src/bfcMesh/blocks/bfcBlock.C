@@ -185,6 +185,11 @@ Foam::bfc::block::block
         {
             if (!e.isDict()) continue;
             const dictionary& d = e.dict();
+            checkDemKeywords
+            (
+                d, {"face", "amplitude", "decay"},
+                "bfcMeshDict block " + name_ + " attraction " + e.keyword(), false
+            );
             const word faceName(d.get<word>("face"));
             attraction a;
             a.face = faceNumber(faceName);

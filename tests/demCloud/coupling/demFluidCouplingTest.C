@@ -178,6 +178,12 @@ TEST(demFluidCoupling, badCouplingInputIsRefused)
                 "Keyword 'alphacMin' = 1.5 is out of range: allowed range (0, 1)"},
         badCase{"mode twoWay; drag DiFelice; voidFraction centre; alphacMin 0.3; rhoFluid 998;",
                 "differs from coupling/rhoFluid"},
+        // a misspelt optional keyword would silently take its default
+        badCase{"mode twoWay; drag DiFelice; voidFraction centre; alphacMin 0.3; rhoFluid 1000;"
+                " fluidTorqe yes;",
+                "coupling: unknown keyword 'fluidTorqe' (did you mean 'fluidTorque'?); valid "
+                "keywords: mode drag voidFraction kernelRadius alphacMin pressureGradientForce "
+                "fluidTorque rhoFluid"},
     })
     {
         const std::string msg = demTest::fatalMessage([&] { makeCoupledBox(b.entries); });

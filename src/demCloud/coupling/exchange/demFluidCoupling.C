@@ -19,6 +19,16 @@ Foam::demFluidCoupling::couplingMode Foam::demFluidCoupling::readMode
 {
     if (!cloudDict.found("coupling")) return couplingMode::none;
     const dictionary& d = cloudDict.subDict("coupling");
+    // the first reader of 'coupling' (the solver asks for the mode first)
+    checkDemKeywords
+    (
+        d,
+        {
+            "mode", "drag", "voidFraction", "kernelRadius", "alphacMin",
+            "pressureGradientForce", "fluidTorque", "rhoFluid"
+        },
+        "coupling", false
+    );
     const word m = d.get<word>("mode");
     if (m == "none") return couplingMode::none;
     if (m == "oneWay") return couplingMode::oneWay;

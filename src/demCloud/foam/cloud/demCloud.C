@@ -77,6 +77,7 @@ Foam::dem::demSettings Foam::demCloud::readSettings() const
     if (dict_.found("periodic"))
     {
         const dictionary& pd = dict_.subDict("periodic");
+        checkDemKeywords(pd, {"directions"}, "periodic", false);
         const wordList dirs = pd.get<wordList>("directions");
         const boundBox local(mesh_.points(), false);
         const boundBox global(mesh_.points(), true);
@@ -320,6 +321,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     if (dict_.found("contactOutput"))
     {
         const dictionary& cd = dict_.subDict("contactOutput");
+        checkDemKeywords(cd, {"particles"}, "contactOutput", false);
         contactOutput_ = true;
         const ITstream& is = cd.lookup("particles");
         if (is.size() == 1 && is[0].isWord() && is[0].wordToken() == "all")
@@ -344,6 +346,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     if (dict_.found("snapshots"))
     {
         const dictionary& sd = dict_.subDict("snapshots");
+        checkDemKeywords(sd, {"interval"}, "snapshots", false);
         snapshotInterval_ = readPositiveScalar(sd, "interval");
         const scalar t = mesh_.time().value();
         snapshots_.reset

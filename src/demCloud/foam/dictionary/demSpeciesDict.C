@@ -170,6 +170,7 @@ void Foam::readDemWallPairTable
                 << "species of 'species'" << exit(FatalIOError);
         }
         const dictionary& d = e.dict();
+        checkDemKeywords(d, {"e", "mu", "muR", "kn"}, "Wall pair " + key, false);
         dem::pairOverride o;
         if (d.found("e")) o.restitution = d.get<scalar>("e");
         if (d.found("mu")) o.friction = d.get<scalar>("mu");

@@ -43,15 +43,7 @@ Foam::word oneOf
 Foam::demGraphicsSettings Foam::readDemGraphicsSettings(const dictionary& dict)
 {
     // a misspelt keyword would silently give the defaults
-    for (const entry& e : dict)
-    {
-        if (!allowedKeywords.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown keyword '" << e.keyword() << "' in graphics;"
-                << " allowed: " << allowedKeywords << exit(FatalIOError);
-        }
-    }
+    checkDemKeywords(dict, allowedKeywords, "graphics", false);
 
     demGraphicsSettings s;
     const bool hasSteps = dict.found("interval");

@@ -614,6 +614,19 @@ Foam::demParticleColumns Foam::insertDemParticles
 )
 {
     const word type = dict.getOrDefault<word>("type", "random");
+    // each type's keywords (demRandomInsertion.C, the file and case readers
+    // above and place())
+    static const HashTable<wordList> keywords
+    {
+        {"random", {"type", "region", "particles", "seed", "U", "UFluctuation",
+                    "maxAttemptsPerParticle"}},
+        {"file", {"type", "file", "format", "species", "overlapTolerance"}},
+        {"case", {"type", "case", "time", "cloudName", "translate", "overlapTolerance"}}
+    };
+    if (keywords.found(type))
+    {
+        checkDemKeywords(dict, keywords[type], "insertion type " + type, false);
+    }
     if (type == "random")
     {
         return insertDemParticlesRandomly(mesh, dict, species);

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demRandomInsertion.H"
+#include "demKeywordCheck.H"
 #include "Random.H"
 #include "mathematicalConstants.H"
 
@@ -32,6 +33,7 @@ public:
         const word type = dict.get<word>("type");
         if (type == "box")
         {
+            checkDemKeywords(dict, {"type", "min", "max"}, "insertion region box", false);
             min_ = dict.get<vector>("min");
             max_ = dict.get<vector>("max");
             for (direction c = 0; c < 3; ++c)
@@ -46,6 +48,10 @@ public:
         }
         else if (type == "cylinder")
         {
+            checkDemKeywords
+            (
+                dict, {"type", "p1", "p2", "radius"}, "insertion region cylinder", false
+            );
             cylinder_ = true;
             p1_ = dict.get<vector>("p1");
             const vector p2 = dict.get<vector>("p2");

@@ -284,6 +284,16 @@ Foam::List<Foam::demScheduledMotion> Foam::addDemWallPatches
         }
         const dictionary& d = e.dict();
         const word patchName = e.keyword();
+        // the keywords of every motion and geometry (readDemWallMotion and below)
+        checkDemKeywords
+        (
+            d,
+            {
+                "material", "motion", "U", "axis", "origin", "omega",
+                "revolutionsPerSecond", "startTime", "geometry", "radius", "point", "normal"
+            },
+            "Wall " + patchName, false
+        );
         const label patchi = patches.findPatchID(patchName);
         if (patchi < 0)
         {

@@ -128,6 +128,37 @@ TEST(demCloud, knUnderHertzMindlinIsReportedAtStartUp)
 }
 
 
+TEST(demCloud, misspeltSubDictionaryKeywordsAreRefused)
+{
+    // each sub-dictionary the cloud reads takes only its own keywords: a
+    // misspelt optional one would silently keep its default
+    struct badCase { std::string cmd, expect; };
+    for (const badCase& b :
+    {
+        badCase{"sed -i 's|^\\( *\\)motion \\( *fixed;\\)|\\1motoin \\2|' constant/demCloudProperties",
+                "Wall walls: unknown keyword 'motoin' (did you mean 'motion'?); valid keywords: "
+                "material motion U axis origin omega"},
+        badCase{"echo 'snapshots { intervall 0.002; }' >> constant/demCloudProperties",
+                "snapshots: unknown keyword 'intervall' (did you mean 'interval'?); valid "
+                "keywords: interval"},
+        badCase{"echo 'contactOutput { particle all; }' >> constant/demCloudProperties",
+                "contactOutput: unknown keyword 'particle' (did you mean 'particles'?)"},
+        badCase{"echo 'periodic { direction (x); }' >> constant/demCloudProperties",
+                "periodic: unknown keyword 'direction' (did you mean 'directions'?)"},
+        badCase{"echo 'wallPairs { acrylic-N3 { ee 0.5; } }' >> constant/demCloudProperties",
+                "Wall pair acrylic-N3: unknown keyword 'ee' (did you mean 'e'?)"},
+    })
+    {
+        auto c = demTest::meshedDemBox();
+        ASSERT_EQ(c->run("demInsertParticles"), 0);
+        ASSERT_EQ(c->run(b.cmd), 0) << b.cmd;
+        const std::string msg = demTest::fatalMessage([&] { demCloud cloud(c->mesh()); });
+        EXPECT_NE(msg.find(b.expect), std::string::npos) << b.cmd << ": " << msg;
+        EXPECT_NE(msg.find("demCloudProperties"), std::string::npos) << msg;
+    }
+}
+
+
 TEST(demCloud, wallPatchTheMeshLacksIsRefused)
 {
     auto c = demTest::meshedDemBox();

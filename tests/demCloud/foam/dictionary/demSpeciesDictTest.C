@@ -148,6 +148,16 @@ TEST(demSpeciesDict, wallPairTableNamesUnknownPairs)
         );
     });
     EXPECT_NE(msg.find("drum-N6"), std::string::npos) << msg;
+    // a misspelt override would leave the mixing rule in place without a word
+    const std::string typo = demTest::fatalMessage([&]
+    {
+        readDemWallPairTable
+        (
+            demTest::dictFromString("wallPairs { drum-N3 { muRR 0.1; } }"), mats, table
+        );
+    });
+    EXPECT_NE(typo.find("Wall pair drum-N3: unknown keyword 'muRR' (did you mean 'muR'?); "
+        "valid keywords: e mu muR kn"), std::string::npos) << typo;
     EXPECT_NE(msg.find("wallPairs"), std::string::npos) << msg;
 }
 

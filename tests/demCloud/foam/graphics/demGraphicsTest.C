@@ -153,7 +153,7 @@ TEST(demGraphicsSettings, badEntriesNameTheKeywordAndTheAllowedValues)
         badCase{"outline sphere;", "allowed: 2(cylinder box)"},
         badCase{"sliceNormal (0 0 0);", "Keyword 'sliceNormal'"},
         badCase{"colours { A3 (2 0 0); }", "Keyword 'A3' = (2 0 0) is out of range"},
-        badCase{"intreval 100;", "Unknown keyword 'intreval' in graphics"},
+        badCase{"intreval 100;", "unknown keyword 'intreval' (did you mean 'interval'?)"},
     })
     {
         const dictionary d = demTest::dictFromString(b.entries);

@@ -2,6 +2,7 @@
 // repeatable from the seed; impossible requests stop with a clear error.
 #include "../demFoamTestSupport.H"
 #include "demRandomInsertion.H"
+#include "demFileInsertion.H"
 #include "demSpeciesDict.H"
 
 using namespace Foam;
@@ -140,4 +141,45 @@ TEST(demRandomInsertion, impossibleRequestsAreRefused)
         );
     });
     EXPECT_NE(msg.find("Unknown species 'N9'"), std::string::npos) << msg;
+}
+
+
+TEST(demRandomInsertion, misspeltKeywordsAreRefused)
+{
+    // the insertion and its region: a misspelt seed or bound would silently
+    // take a default or fail as a missing keyword
+    struct badCase { std::string text, expect; };
+    for (const badCase& b :
+    {
+        badCase{"seeed 3; region { type box; min (0.002 0.002 0.002); max (0.048 0.030 0.088); }"
+                " particles { N3 1; }",
+                "insertion type random: unknown keyword 'seeed' (did you mean 'seed'?); valid "
+                "keywords: type region particles seed U UFluctuation maxAttemptsPerParticle"},
+        badCase{"region { type box; min (0.002 0.002 0.002); mx (0.048 0.030 0.088); }"
+                " particles { N3 1; }",
+                "insertion region box: unknown keyword 'mx' (did you mean 'max'?)"},
+        badCase{"region { type cylinder; p1 (0.025 0.025 0.01); p2 (0.025 0.025 0.08);"
+                " raduis 0.01; } particles { N3 1; }",
+                "insertion region cylinder: unknown keyword 'raduis' (did you mean 'radius'?)"},
+        badCase{"type file; file \"x.csv\"; overlapTolerence 0.1;",
+                "insertion type file: unknown keyword 'overlapTolerence' (did you mean "
+                "'overlapTolerance'?)"},
+        badCase{"type case; case \"..\"; translat (0 0 0);",
+                "insertion type case: unknown keyword 'translat' (did you mean 'translate'?)"},
+    })
+    {
+        auto c = demTest::meshedDemBox();
+        IOdictionary props
+        (
+            IOobject("demCloudProperties", c->runTime().constant(), c->mesh(),
+                     IOobject::MUST_READ)
+        );
+        const auto species = readDemSpeciesList(props);
+        const dictionary insertion = demTest::dictFromString(b.text);
+        const std::string msg = demTest::fatalMessage([&]
+        {
+            insertDemParticles(c->mesh(), insertion, species);
+        });
+        EXPECT_NE(msg.find(b.expect), std::string::npos) << b.text << ": " << msg;
+    }
 }
