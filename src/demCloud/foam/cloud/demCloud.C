@@ -516,6 +516,7 @@ void Foam::demCloud::evolve()
 {
     const scalar deltaT = mesh_.time().deltaTValue();
     const scalar t0 = clock_.elapsedTime();
+    const scalar exchange0 = exchange_ ? exchange_->exchangeTime() : 0;
     if (runStart_ < 0)
     {
         // the wall-clock rate counts from the start of the first step
@@ -587,6 +588,7 @@ void Foam::demCloud::evolve()
             << exit(FatalError);
     }
     wallTime_ += clock_.elapsedTime() - t0;
+    if (exchange_) exchangeWallTime_ += exchange_->exchangeTime() - exchange0;
     simulatedSinceStart_ += deltaT;
 
     writeFrames(false);
@@ -712,7 +714,7 @@ void Foam::demCloud::write()
         // the largest share over the processors (the share includes waiting
         // for the neighbours: the least loaded processor has the largest)
         const scalar share =
-            wallTime_ > 0 ? exchange_->exchangeTime()/wallTime_ : 0;
+            wallTime_ > 0 ? exchangeWallTime_/wallTime_ : 0;
         cells.push_back
         (
             demProgressTable::sig(100*returnReduce(share, maxOp<scalar>()), 4)

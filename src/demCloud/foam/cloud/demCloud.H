@@ -149,6 +149,9 @@ class demCloud
         //  (evolve) and the whole run from the first evolve on
         clockTime clock_;
         scalar wallTime_;
+        //- The exchange's time within evolve (its start-up and write-time
+        //  redistributions lie outside wallTime_: the share stays <= 1)
+        scalar exchangeWallTime_ = 0;
         scalar simulatedSinceStart_;
         scalar runStart_;
 
