@@ -77,19 +77,26 @@ TEST(demCloud, badCaseInputNamesFileKeywordAndAllowedValues)
 }
 
 
+// What a cloud's construction writes to Info (the start-up report)
+std::string startUpLog(demTest::foamCase& c)
+{
+    std::ostringstream os;
+    std::streambuf* old = std::cout.rdbuf(os.rdbuf());
+    {
+        demCloud cloud(c.mesh());
+    }
+    std::cout.rdbuf(old);
+    return os.str();
+}
+
+
 TEST(demCloud, unusedEntriesAreReportedAtStartUp)
 {
     auto c = demTest::meshedDemBox();
     ASSERT_EQ(c->run("demInsertParticles"), 0);
     // the fixture gives E beside kn (linear law); muR without a rolling model
     ASSERT_EQ(c->run("sed -i 's|^\\( *mu  *0.4;\\)|\\1 muR 0.1;|' constant/demCloudProperties"), 0);
-    std::ostringstream os;
-    std::streambuf* old = std::cout.rdbuf(os.rdbuf());
-    {
-        demCloud cloud(c->mesh());
-    }
-    std::cout.rdbuf(old);
-    const std::string out = os.str();
+    const std::string out = startUpLog(*c);
     for (const char* line :
     {
         "species N3: 'E' is not used (contactModel linearSpringDashpot",
@@ -109,13 +116,7 @@ TEST(demCloud, knUnderHertzMindlinIsReportedAtStartUp)
     auto c = demTest::meshedDemBox();
     ASSERT_EQ(c->run("demInsertParticles"), 0);
     setEntry(*c, "contactModel", "hertzMindlin");
-    std::ostringstream os;
-    std::streambuf* old = std::cout.rdbuf(os.rdbuf());
-    {
-        demCloud cloud(c->mesh());
-    }
-    std::cout.rdbuf(old);
-    const std::string out = os.str();
+    const std::string out = startUpLog(*c);
     for (const char* line :
     {
         "species N3: 'kn' is not used (contactModel hertzMindlin",
