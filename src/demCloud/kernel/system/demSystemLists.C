@@ -110,6 +110,7 @@ void Foam::dem::demSystem::rebuild()
     }
 
     buildWallCandidates();
+    if (exchange_) classifyPairsForOverlap();
 
     x0_ = P.x;
     needRebuild_ = false;

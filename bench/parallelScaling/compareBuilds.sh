@@ -1,25 +1,30 @@
 #!/usr/bin/env bash
-# Two builds of demPimpleFoam (e.g. before and after a change) on the oscillating pipe,
-# serially and on 2 ranks, interleaved (old 1, new 1, old 2, new 2, ...); the fastest of R
-# rounds of each, wall seconds of the solver process including its start.
+# Two builds of the solvers (e.g. before and after a change) on one of parallelScaling.py's
+# scenes, serially and on 2 ranks, interleaved (old 1, new 1, old 2, new 2, ...); the fastest
+# of R rounds of each, wall seconds of the solver process including its start.
 #
-# Usage: bench/parallelScaling/compareBuildsCoupled.sh OLD_PLATFORM_DIR NEW_PLATFORM_DIR [R] [CASE]
-#   *_PLATFORM_DIR: a platforms/linux64GccDPInt32Opt folder (bin/demPimpleFoam and lib/)
-#   CASE: a pipe prepared by `parallelScaling.py --scenes pipe --keep DIR` (DIR/pipe, with
-#         np2.processor*); without it, that preparation runs first (a few minutes)
-# As root the timed runs are SCHED_FIFO (chrt -f 50), as in parallelScaling.py --realtime.
+# Usage: bench/parallelScaling/compareBuilds.sh OLD_PLATFORM_DIR NEW_PLATFORM_DIR [R] [SCENE|CASE]
+#   *_PLATFORM_DIR: a platforms/linux64GccDPInt32Opt folder (bin/ with the solver, and lib/)
+#   SCENE: drum300, drum20k or pipe (default): prepared first by
+#          `parallelScaling.py --scenes SCENE --keep DIR` (a few minutes)
+#   CASE:  a scene prepared that way before (DIR/SCENE, with np2.processor*)
+# The solver is the case's `application` (demParticleFoam for the drums, demPimpleFoam for
+# the pipe). As root the timed runs are SCHED_FIFO (chrt -f 50), as in parallelScaling.py
+# --realtime.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 . "$root/etc/bashrc"
-[ $# -ge 2 ] || { sed -n 2,9p "$0"; exit 2; }
-old=$(cd "$1" && pwd); new=$(cd "$2" && pwd); R=${3:-3}; case=${4:-}
-if [ -z "$case" ]; then
-    work=$(mktemp -d /tmp/demBench-coupled-XXXXXX)
-    python3 "$root/bench/parallelScaling/parallelScaling.py" --scenes pipe --repeat 1 \
-        --no-liggghts --keep "$work" > "$work/log.prepare"
-    case=$work/pipe
+[ $# -ge 2 ] || { sed -n 2,12p "$0"; exit 2; }
+old=$(cd "$1" && pwd); new=$(cd "$2" && pwd); R=${3:-3}; case=${4:-pipe}
+if [ ! -d "$case" ]; then
+    scene=$case
+    work=$(mktemp -d /tmp/demBench-compare-XXXXXX)
+    python3 "$root/bench/parallelScaling/parallelScaling.py" --scenes "$scene" --repeat 1 \
+        --ranks 1 2 --no-liggghts --keep "$work" > "$work/log.prepare"
+    case=$work/$scene
 fi
 cd "$case"
+solver=$(foamDictionary -entry application -value system/controlDict)
 [ -d np2.processor0 ] && [ -d np2.processor1 ] || { echo "no np2.processor* in $case" >&2; exit 1; }
 start=$(foamDictionary -entry startTime -value system/controlDict)
 rt=(); [ "$(id -u)" = 0 ] && rt=(chrt -f 50)
@@ -40,10 +45,10 @@ run() {     # platform nprocs -> seconds
     local t0 t1
     t0=$(date +%s.%N)
     if [ "$2" = 1 ]; then
-        LD_LIBRARY_PATH="$1/lib:$LD_LIBRARY_PATH" "${rt[@]}" "$1/bin/demPimpleFoam" > log.compare 2>&1
+        LD_LIBRARY_PATH="$1/lib:$LD_LIBRARY_PATH" "${rt[@]}" "$1/bin/$solver" > log.compare 2>&1
     else
         "${rt[@]}" mpirun -np "$2" -x LD_LIBRARY_PATH="$1/lib:$LD_LIBRARY_PATH" \
-            "$1/bin/demPimpleFoam" -parallel > log.compare 2>&1
+            "$1/bin/$solver" -parallel > log.compare 2>&1
     fi
     t1=$(date +%s.%N)
     python3 -c "print('%.3f' % ($t1 - $t0))"
