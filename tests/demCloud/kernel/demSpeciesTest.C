@@ -128,6 +128,31 @@ TEST(DemSpecies, WallPairRuleChoosesRestitutionFrictionAndRolling)
     EXPECT_DOUBLE_EQ(pm.kRollFactor, 2.25*0.2*0.2);
 }
 
+TEST(DemSpecies, WallOverrideIsWhatTheWallPairTakes)
+{
+    demSpeciesTable t;
+    speciesParams other = glass();
+    other.name = "other";
+    t.addSpecies(glass());
+    t.addSpecies(other);
+    t.addWallMaterial(steel());
+    pairOverride o;
+    o.kn = 3e4;
+    o.restitution = 0.5;
+    t.setWallOverride(0, 1, o);
+    // the accessor gives what was set, for that pair only
+    ASSERT_NE(t.wallOverride(0, 1), nullptr);
+    EXPECT_EQ(*t.wallOverride(0, 1)->kn, 3e4);
+    EXPECT_EQ(*t.wallOverride(0, 1)->restitution, 0.5);
+    EXPECT_FALSE(t.wallOverride(0, 1)->friction);
+    EXPECT_EQ(t.wallOverride(0, 0), nullptr);
+    t.build();
+    EXPECT_EQ(t.wallPair(0, 1).kn, 3e4);
+    EXPECT_EQ(t.wallPair(0, 1).e, 0.5);
+    EXPECT_NE(t.wallPair(0, 0).e, 0.5);
+}
+
+
 TEST(DemSpecies, TangentialDashpotOffAndCriticalDamping)
 {
     speciesParams s = glass();

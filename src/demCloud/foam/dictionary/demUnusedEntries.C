@@ -5,44 +5,21 @@
 
 #include "demUnusedEntries.H"
 
-#include <map>
-#include <set>
-#include <utility>
-
 namespace
 {
 using namespace Foam;
 
-//- The keywords each wallPairs entry gives, by (wall material, species)
-//  (entries readDemWallPairTable refuses do not get here)
-std::map<std::pair<int, int>, std::set<std::string>> wallPairKeys
-(
-    const dictionary& cloudDict,
-    const dem::demSpeciesTable& table
-)
+//- Whether the wallPairs entry of wall material w and species s gives key
+//  (the table holds what readDemWallPairTable read: one parser)
+bool wallPairGives(const dem::demSpeciesTable& table, int w, int s, const std::string& key)
 {
-    std::map<std::pair<int, int>, std::set<std::string>> keys;
-    const dictionary* pairs = cloudDict.findDict("wallPairs");
-    if (!pairs) return keys;
-    for (const entry& e : *pairs)
-    {
-        if (!e.isDict()) continue;
-        const std::string key = e.keyword();
-        const auto dash = key.find('-');
-        if (dash == std::string::npos) continue;
-        int w = -1, s = -1;
-        for (int k = 0; k < table.nWallMaterials(); ++k)
-        {
-            if (table.wall(k).name == key.substr(0, dash)) w = k;
-        }
-        for (int k = 0; k < table.nSpecies(); ++k)
-        {
-            if (table.species(k).name == key.substr(dash + 1)) s = k;
-        }
-        if (w < 0 || s < 0) continue;
-        for (const entry& k : e.dict()) keys[{w, s}].insert(k.keyword());
-    }
-    return keys;
+    const dem::pairOverride* o = table.wallOverride(w, s);
+    if (!o) return false;
+    if (key == "e") return bool(o->restitution);
+    if (key == "mu") return bool(o->friction);
+    if (key == "muR") return bool(o->rollingFriction);
+    if (key == "kn") return bool(o->kn);
+    return false;
 }
 
 } // End anonymous namespace
@@ -64,11 +41,9 @@ std::vector<Foam::demUnusedEntry> Foam::findDemUnusedEntries
     const bool noRolling = opt.rolling == rollingModelType::none;
     const int nS = table.nSpecies();
     const int nW = table.nWallMaterials();
-    const auto pairKeys = wallPairKeys(cloudDict, table);
     auto pairGives = [&](int w, int s, const char* key)
     {
-        const auto it = pairKeys.find({w, s});
-        return it != pairKeys.end() && it->second.count(key) > 0;
+        return wallPairGives(table, w, s, key);
     };
     auto add = [&](const std::string& scope, const char* key, const std::string& reason)
     {
@@ -189,13 +164,15 @@ std::vector<Foam::demUnusedEntry> Foam::findDemUnusedEntries
         }
     }
 
-    for (const auto& p : pairKeys)
+    for (int w = 0; w < nW; ++w)
     {
-        const std::string scope =
-            "wallPairs " + table.wall(p.first.first).name + "-"
-          + table.species(p.first.second).name;
-        if (!linear && p.second.count("kn")) add(scope, "kn", hm + " takes its stiffness from E and nu");
-        if (noRolling && p.second.count("muR")) add(scope, "muR", noneRoll);
+        for (int i = 0; i < nS; ++i)
+        {
+            const std::string scope =
+                "wallPairs " + table.wall(w).name + "-" + table.species(i).name;
+            if (!linear && pairGives(w, i, "kn")) add(scope, "kn", hm + " takes its stiffness from E and nu");
+            if (noRolling && pairGives(w, i, "muR")) add(scope, "muR", noneRoll);
+        }
     }
 
     // Top-level entries that only some choices read

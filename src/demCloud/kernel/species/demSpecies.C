@@ -436,13 +436,12 @@ void Foam::dem::demSpeciesTable::build()
         for (std::size_t w = 0; w < walls_.size(); ++w)
         {
             const auto& wm = walls_[w];
-            const auto it = wallOverrides_.find({int(w), int(i)});
             wallPairs_[w*nS + i] = mixWall
             (
                 a, wm,
                 massOf(a, a.diameter), 0.5*a.diameter,
                 massOf(a, a.dMin()), 0.5*a.dMin(),
-                it == wallOverrides_.end() ? nullptr : &it->second
+                wallOverride(int(w), int(i))
             );
         }
     }

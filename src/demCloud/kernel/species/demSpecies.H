@@ -188,6 +188,13 @@ public:
     const speciesParams& species(int i) const { return species_[i]; }
     const wallMaterial& wall(int w) const { return walls_[w]; }
     int speciesIndex(const std::string& name) const;
+    //- The explicit values given for wall material w against species i
+    //  (nullptr: none, the wallPairRule alone decides)
+    const pairOverride* wallOverride(int w, int i) const
+    {
+        const auto it = wallOverrides_.find({w, i});
+        return it == wallOverrides_.end() ? nullptr : &it->second;
+    }
 
     const pairParams& pair(int i, int j) const
     {

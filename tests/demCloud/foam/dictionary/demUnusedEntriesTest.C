@@ -245,6 +245,25 @@ TEST(demUnusedEntries, wallMaterialEntries)
 }
 
 
+TEST(demUnusedEntries, wallPairsAreTakenFromTheTable)
+{
+    // the report reads the wall pairs the table holds (what
+    // readDemWallPairTable parsed), not the dictionary again: one parser
+    const dictionary d = demTest::dictFromString(base);
+    dem::demSpeciesTable t = tableOf(d);
+    auto u = findDemUnusedEntries(d, t, lsd, false);
+    EXPECT_FALSE(reported(u, "wallMaterials drum", "kn")) << list(u);
+    dem::pairOverride o;
+    o.kn = 3e4;
+    for (int i = 0; i < t.nSpecies(); ++i) t.setWallOverride(0, i, o);
+    u = findDemUnusedEntries(d, t, lsd, false);
+    EXPECT_TRUE(reported(u, "wallMaterials drum", "kn")) << list(u);
+    u = findDemUnusedEntries(d, t, hm, false);
+    EXPECT_TRUE(reported(u, "wallPairs drum-N3", "kn")) << list(u);
+    EXPECT_TRUE(reported(u, "wallPairs drum-A3", "kn")) << list(u);
+}
+
+
 TEST(demUnusedEntries, runSettings)
 {
     const std::string s = base + " skin 1e-4; skinFactor 0.2; haloWidth 0.01;"
