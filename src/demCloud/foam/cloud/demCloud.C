@@ -299,15 +299,15 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     const HashTable<label> materials = readDemWallMaterials(dict_, table);
     readDemWallPairTable(dict_, materials, table);
     system_.reset(new dem::demSystem(table, readSettings()));
-    // entries the selected models do not read: reported, not fatal
+    wallMotions_ = addDemWallPatches(mesh_, dict_, materials, system_->walls());
+    applyDemWallMotions(wallMotions_, mesh_.time().value(), system_->walls());
+    // entries the selected models do not read: reported, not fatal (after
+    // the walls, so that an unknown motion or geometry is refused first)
     reportDemUnusedEntries
     (
         dict_, cloudName_,
         findDemUnusedEntries(dict_, table, system_->model(), Pstream::parRun())
     );
-
-    wallMotions_ = addDemWallPatches(mesh_, dict_, materials, system_->walls());
-    applyDemWallMotions(wallMotions_, mesh_.time().value(), system_->walls());
 
     readParticles();
     if (dict_.found("injection"))

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demUnusedEntries.H"
+#include "demWallPatches.H"
 
 namespace
 {
@@ -20,6 +21,26 @@ bool wallPairGives(const dem::demSpeciesTable& table, int w, int s, const std::s
     if (key == "muR") return bool(o->rollingFriction);
     if (key == "kn") return bool(o->kn);
     return false;
+}
+
+//- Why a wall's keyword of another motion or geometry is not read
+std::string wallKeyReason(const word& key, const word& motion, const word& geometry)
+{
+    const std::string m = "motion " + motion;
+    const std::string g = "geometry " + geometry;
+    if (key == "U") return m + ": only a translating wall has a surface velocity U";
+    if (key == "omega" || key == "revolutionsPerSecond")
+    {
+        return m + ": only a rotating wall has an angular speed";
+    }
+    if (key == "startTime") return m + ": a fixed wall has no motion to start";
+    if (key == "origin" || key == "axis")
+    {
+        return m + ", " + g + ": only a rotating wall or a cylinder has an axis";
+    }
+    if (key == "radius") return g + ": only a cylinder has a radius";
+    if (key == "point" || key == "normal") return g + ": only a plane has a point and a normal";
+    return m + ", " + g + ": not read";
 }
 
 } // End anonymous namespace
@@ -172,6 +193,26 @@ std::vector<Foam::demUnusedEntry> Foam::findDemUnusedEntries
                 "wallPairs " + table.wall(w).name + "-" + table.species(i).name;
             if (!linear && pairGives(w, i, "kn")) add(scope, "kn", hm + " takes its stiffness from E and nu");
             if (noRolling && pairGives(w, i, "muR")) add(scope, "muR", noneRoll);
+        }
+    }
+
+    // A wall's keywords of another motion or geometry: what each one reads
+    // comes from demWallPatches, the reader
+    if (const dictionary* wallsDict = cloudDict.findDict("walls"))
+    {
+        for (const entry& e : *wallsDict)
+        {
+            if (!e.isDict()) continue;
+            const dictionary& d = e.dict();
+            const word motion = demWallMotionName(d);
+            const word geometry = demWallGeometryName(d);
+            const wordList byMotion = demWallMotionKeywords(motion);
+            const wordList byGeometry = demWallGeometryKeywords(geometry);
+            for (const word& key : demWallChoiceKeywords())
+            {
+                if (!d.found(key) || byMotion.found(key) || byGeometry.found(key)) continue;
+                add("walls " + e.keyword(), key.c_str(), wallKeyReason(key, motion, geometry));
+            }
         }
     }
 

@@ -24,6 +24,12 @@ Description
       rigid wall           its E and nu drop out (E* = E_p/(1-nu_p^2)).
       skin > 0             replaces skinFactor.
       serial run           haloWidth, checkParticlesEveryStep unused.
+      walls entry          (demWallPatches.C) motion fixed: no U, omega,
+                           revolutionsPerSecond, startTime; translating: U
+                           and startTime only; rotating: origin, axis, omega
+                           or revolutionsPerSecond, startTime. Geometry
+                           patch: none of its own; cylinder: origin, axis,
+                           radius; plane: point, normal.
 
 SourceFiles
     demUnusedEntries.C
@@ -45,7 +51,7 @@ namespace Foam
 //- An entry given in the dictionary that the selected models do not use
 struct demUnusedEntry
 {
-    std::string scope;      //!< "" (top level), "species N3", "wallMaterials drum", ...
+    std::string scope;      //!< "" (top level), "species N3", "walls drumWall", ...
     std::string keyword;
     std::string reason;     //!< the model choice that leaves it unused
 };

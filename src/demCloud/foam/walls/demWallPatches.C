@@ -201,10 +201,51 @@ Foam::HashTable<Foam::label> Foam::readDemWallMaterials
 }
 
 
+Foam::word Foam::demWallMotionName(const dictionary& dict)
+{
+    return dict.getOrDefault<word>("motion", "fixed");
+}
+
+
+Foam::word Foam::demWallGeometryName(const dictionary& dict)
+{
+    return dict.getOrDefault<word>("geometry", "patch");
+}
+
+
+const Foam::wordList& Foam::demWallChoiceKeywords()
+{
+    static const wordList keys
+    {
+        "U", "axis", "origin", "omega", "revolutionsPerSecond", "startTime",
+        "radius", "point", "normal"
+    };
+    return keys;
+}
+
+
+Foam::wordList Foam::demWallMotionKeywords(const word& motion)
+{
+    // a fixed wall has no motion to start: startTime only for the others
+    if (motion == "translating") return {"U", "startTime"};
+    if (motion == "rotating") return {"origin", "axis", "omega", "revolutionsPerSecond", "startTime"};
+    return {};
+}
+
+
+Foam::wordList Foam::demWallGeometryKeywords(const word& geometry)
+{
+    // a patch wall is the mesh's faces: no keywords of its own
+    if (geometry == "cylinder") return {"origin", "axis", "radius"};
+    if (geometry == "plane") return {"point", "normal"};
+    return {};
+}
+
+
 Foam::dem::demWallMotion Foam::readDemWallMotion(const dictionary& dict)
 {
     dem::demWallMotion m;
-    const word motion = dict.getOrDefault<word>("motion", "fixed");
+    const word motion = demWallMotionName(dict);
     if (motion == "fixed")
     {
     }
@@ -284,16 +325,12 @@ Foam::List<Foam::demScheduledMotion> Foam::addDemWallPatches
         }
         const dictionary& d = e.dict();
         const word patchName = e.keyword();
-        // the keywords of every motion and geometry (readDemWallMotion and below)
-        checkDemKeywords
-        (
-            d,
-            {
-                "material", "motion", "U", "axis", "origin", "omega",
-                "revolutionsPerSecond", "startTime", "geometry", "radius", "point", "normal"
-            },
-            "Wall " + patchName, false
-        );
+        // the keywords of every motion and geometry (readDemWallMotion and below;
+        // those of another motion or geometry are reported by demUnusedEntries)
+        wordList valid{"material", "motion"};
+        valid.append(demWallChoiceKeywords());
+        valid.append("geometry");
+        checkDemKeywords(d, valid, "Wall " + patchName, false);
         const label patchi = patches.findPatchID(patchName);
         if (patchi < 0)
         {
@@ -320,7 +357,7 @@ Foam::List<Foam::demScheduledMotion> Foam::addDemWallPatches
         const dem::demWallMotion motion = readDemWallMotion(d);
         const scalar startTime = d.getOrDefault<scalar>("startTime", -GREAT);
 
-        const word geometry = d.getOrDefault<word>("geometry", "patch");
+        const word geometry = demWallGeometryName(d);
         if (geometry == "cylinder")
         {
             const label i = walls.addCylinder

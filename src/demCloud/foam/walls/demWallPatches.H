@@ -88,6 +88,17 @@ void applyDemWallMotions
 //- Read a wall motion (fixed | translating | rotating) from a wall dict
 dem::demWallMotion readDemWallMotion(const dictionary& dict);
 
+//- A 'walls' entry's motion (default fixed) and geometry (default patch)
+word demWallMotionName(const dictionary& dict);
+word demWallGeometryName(const dictionary& dict);
+
+//- The keywords of a 'walls' entry that only some motions or geometries
+//  read, and those that this motion (readDemWallMotion) or this geometry
+//  (addDemWallPatches) reads
+const wordList& demWallChoiceKeywords();
+wordList demWallMotionKeywords(const word& motion);
+wordList demWallGeometryKeywords(const word& geometry);
+
 } // End namespace Foam
 
 #endif

@@ -129,6 +129,25 @@ TEST(demCloud, knUnderHertzMindlinIsReportedAtStartUp)
 }
 
 
+TEST(demCloud, wallKeysOfAnotherMotionAreReportedAtStartUp)
+{
+    auto c = demTest::meshedDemBox();
+    ASSERT_EQ(c->run("demInsertParticles"), 0);
+    // a rotation speed and a cylinder radius on the fixed patch wall
+    ASSERT_EQ(c->run("sed -i 's|^\\( *motion  *fixed;\\)|\\1 omega 5; radius 0.1;|' "
+        "constant/demCloudProperties"), 0);
+    const std::string out = startUpLog(*c);
+    for (const char* line :
+    {
+        "walls walls: 'omega' is not used (motion fixed: only a rotating wall has an angular speed)",
+        "walls walls: 'radius' is not used (geometry patch: only a cylinder has a radius)",
+    })
+    {
+        EXPECT_NE(out.find(line), std::string::npos) << line << " missing in:\n" << out;
+    }
+}
+
+
 TEST(demCloud, misspeltSubDictionaryKeywordsAreRefused)
 {
     // each sub-dictionary the cloud reads takes only its own keywords: a

@@ -264,6 +264,112 @@ TEST(demUnusedEntries, wallPairsAreTakenFromTheTable)
 }
 
 
+TEST(demUnusedEntries, wallKeysOfAnotherMotionOrGeometry)
+{
+    const auto u = unusedOf
+    (
+        base + " walls {"
+        " still { material drum; U (1 0 0); omega 5; revolutionsPerSecond 1; startTime 0.5;"
+        "   origin (0 0 0); axis (0 0 1); radius 0.1; point (0 0 0); normal (0 0 1); }"
+        " drum { material drum; motion rotating; geometry cylinder; origin (0 0 0);"
+        "   axis (0 0 1); radius 0.025; omega 5; startTime 0.5; U (1 0 0); point (0 0 0); }"
+        " lid { material drum; motion translating; geometry plane; point (0 0 0);"
+        "   normal (0 0 1); U (1 0 0); startTime 0.1; radius 0.1; axis (0 0 1); omega 2; }"
+        " end { material drum; motion rotating; origin (0 0 0); axis (0 0 1);"
+        "   revolutionsPerSecond 1; radius 0.1; normal (0 0 1); } }",
+        lsd
+    );
+    // the defaults, fixed and patch, read none of them
+    for (const char* key :
+        {"U", "omega", "revolutionsPerSecond", "startTime", "origin", "axis", "radius",
+         "point", "normal"})
+    {
+        EXPECT_TRUE(reported(u, "walls still", key)) << key << ": " << list(u);
+    }
+    // a rotating cylinder shares origin and axis between motion and geometry
+    EXPECT_TRUE(reported(u, "walls drum", "U")) << list(u);
+    EXPECT_TRUE(reported(u, "walls drum", "point")) << list(u);
+    for (const char* key : {"origin", "axis", "radius", "omega", "startTime", "material"})
+    {
+        EXPECT_FALSE(reported(u, "walls drum", key)) << key << ": " << list(u);
+    }
+    for (const char* key : {"radius", "axis", "omega"})
+    {
+        EXPECT_TRUE(reported(u, "walls lid", key)) << key << ": " << list(u);
+    }
+    for (const char* key : {"point", "normal", "U", "startTime"})
+    {
+        EXPECT_FALSE(reported(u, "walls lid", key)) << key << ": " << list(u);
+    }
+    EXPECT_TRUE(reported(u, "walls end", "radius")) << list(u);
+    EXPECT_TRUE(reported(u, "walls end", "normal")) << list(u);
+    EXPECT_FALSE(reported(u, "walls end", "axis")) << list(u);
+    EXPECT_FALSE(reported(u, "walls end", "revolutionsPerSecond")) << list(u);
+    EXPECT_EQ(u.size(), 3u + 9u + 2u + 3u + 2u) << list(u);   // base: three E
+    // the reason names the choice
+    for (const auto& e : u)
+    {
+        if (e.scope == "walls still" && e.keyword == "omega")
+        {
+            EXPECT_EQ(e.reason, "motion fixed: only a rotating wall has an angular speed");
+        }
+        if (e.scope == "walls lid" && e.keyword == "radius")
+        {
+            EXPECT_EQ(e.reason, "geometry plane: only a cylinder has a radius");
+        }
+    }
+}
+
+
+TEST(demUnusedEntries, reportedWallMotionKeysAreWhatTheMotionIgnores)
+{
+    // Perturb each motion keyword of a wall: the wall's velocity at t = 0.7
+    // (startTime 0.5 or 1) changes exactly when the keyword is not reported
+    struct value { std::string key, given, perturbed; };
+    for (const char* rate : {"omega", "revolutionsPerSecond"})
+    {
+        const std::vector<value> values
+        {
+            {"U", "(1 0 0)", "(0 2 0)"}, {"origin", "(0 0 0.1)", "(0.1 0 0.1)"},
+            {"axis", "(0 0 1)", "(1 0 0)"}, {rate, "2", "3"}, {"startTime", "0.5", "1"}
+        };
+        for (const char* motion : {"fixed", "translating", "rotating"})
+        {
+            auto wallText = [&](const std::string& perturb)
+            {
+                std::string t = std::string("material drum; motion ") + motion + ";";
+                for (const value& v : values)
+                {
+                    t += " " + v.key + " " + (v.key == perturb ? v.perturbed : v.given) + ";";
+                }
+                return t;
+            };
+            auto velocityAt = [&](const std::string& text)
+            {
+                const dictionary d = demTest::dictFromString(text);
+                dem::demWalls walls;
+                const dem::demWallMotion m = readDemWallMotion(d);
+                walls.addPlane(dem::vec3(0, 0, 0), dem::vec3(0, 0, 1), 0, m);
+                const List<demScheduledMotion> scheduled
+                ({
+                    {demScheduledMotion::kind::plane, 0, m, d.get<scalar>("startTime")}
+                });
+                applyDemWallMotions(scheduled, 0.7, walls);
+                return walls.planes[0].motion.velocityAt(dem::vec3(0.3, 0.2, 0.1));
+            };
+            const auto u = unusedOf(base + " walls { w { " + wallText("") + " } }", lsd);
+            const dem::vec3 ref = velocityAt(wallText(""));
+            for (const value& v : values)
+            {
+                const bool same = (velocityAt(wallText(v.key)) - ref).norm() == 0;
+                EXPECT_EQ(same, reported(u, "walls w", v.key))
+                    << motion << ", " << v.key << ": " << list(u);
+            }
+        }
+    }
+}
+
+
 TEST(demUnusedEntries, runSettings)
 {
     const std::string s = base + " skin 1e-4; skinFactor 0.2; haloWidth 0.01;"
