@@ -9,6 +9,7 @@
 #include "mathematicalConstants.H"
 
 #include <gtest/gtest.h>
+#include <sstream>
 
 using namespace Foam;
 
@@ -156,6 +157,36 @@ TEST(demFluidCoupling, dragLawsHaveTheStokesLimit)
     const scalar Vp = constant::mathematical::pi/6*pow3(d);
     const scalar ergun = (150*0.6/0.4 + 1.75*d*0.01/nu)*rho*nu*Vp/(d*d);
     EXPECT_NEAR(demDragModel("Gidaspow").beta(d, 0.4, 0.01, rho, nu), ergun, 1e-12*ergun);
+}
+
+
+TEST(demFluidCoupling, kernelRadiusOfACellKernelIsReportedUnused)
+{
+    // what the cloud and the coupling write to Info at start-up
+    auto startUpLog = [](const std::string& voidFraction)
+    {
+        std::ostringstream os;
+        std::streambuf* old = std::cout.rdbuf(os.rdbuf());
+        {
+            coupledBox b = makeCoupledBox
+            (
+                "mode twoWay; drag DiFelice; voidFraction " + voidFraction
+              + "; kernelRadius 0.02; alphacMin 0.05; rhoFluid 1000;"
+            );
+        }
+        std::cout.rdbuf(old);
+        return os.str();
+    };
+    for (const char* model : {"centre", "divided"})
+    {
+        const std::string out = startUpLog(model);
+        const std::string line = std::string("coupling: 'kernelRadius' is not used (voidFraction ")
+            + model + ": only gaussian spreads a particle over a kernel radius)";
+        EXPECT_NE(out.find(line), std::string::npos) << line << " missing in:\n" << out;
+        EXPECT_NE(out.find("constant/demCloudProperties"), std::string::npos) << out;
+    }
+    const std::string out = startUpLog("gaussian");
+    EXPECT_EQ(out.find("'kernelRadius' is not used"), std::string::npos) << out;
 }
 
 

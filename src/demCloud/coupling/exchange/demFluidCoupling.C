@@ -5,6 +5,7 @@
 
 #include "demFluidCoupling.H"
 #include "demSpeciesDict.H"
+#include "demUnusedEntries.H"
 #include "fvcGrad.H"
 #include "fvcCurl.H"
 #include "fvmSup.H"
@@ -142,6 +143,18 @@ Foam::demFluidCoupling::demFluidCoupling(const fvMesh& mesh, demCloud& cloud)
             << "processor boundaries (still conservative, but the decomposed "
             << "run differs from the serial one); set haloWidth >= "
             << "kernelRadius in " << cloud.dict().name() << endl;
+    }
+    // the void-fraction model is chosen here: so is its unused kernelRadius
+    if (voidFraction_.kernel() != demVoidFraction::model::gaussian && d.found("kernelRadius"))
+    {
+        reportDemUnusedEntries
+        (
+            cloud.dict(), cloud.name(),
+            {{
+                "coupling", "kernelRadius", "voidFraction " + d.get<word>("voidFraction")
+              + ": only gaussian spreads a particle over a kernel radius"
+            }}
+        );
     }
     Info<< "demFluidCoupling: mode "
         << (mode_ == couplingMode::twoWay ? "twoWay" : mode_ == couplingMode::oneWay ? "oneWay" : "none")

@@ -30,6 +30,8 @@ Description
                            or revolutionsPerSecond, startTime. Geometry
                            patch: none of its own; cylinder: origin, axis,
                            radius; plane: point, normal.
+      voidFraction         coupling/kernelRadius: gaussian only (reported
+                           by demFluidCoupling, where the model is chosen).
 
 SourceFiles
     demUnusedEntries.C
