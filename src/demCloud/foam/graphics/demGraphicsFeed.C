@@ -93,7 +93,7 @@ Foam::demGraphicsFeed::demGraphicsFeed
 )
 :
     mesh_(mesh),
-    settings_(readDemGraphicsSettings(dict)),
+    settings_(readDemGraphicsSettings(dict, speciesNames)),
     timeStep_(timeStep),
     dir_(mesh.time().globalPath()/"postProcessing"/"demGraphics"/"frames"),
     lastIndex_(-1),

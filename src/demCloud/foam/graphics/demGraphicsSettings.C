@@ -5,6 +5,7 @@
 
 #include "demGraphicsSettings.H"
 #include "demSpeciesDict.H"
+#include "demKeywordCheck.H"
 
 #include <cmath>
 
@@ -40,7 +41,11 @@ Foam::word oneOf
 } // End anonymous namespace
 
 
-Foam::demGraphicsSettings Foam::readDemGraphicsSettings(const dictionary& dict)
+Foam::demGraphicsSettings Foam::readDemGraphicsSettings
+(
+    const dictionary& dict,
+    const wordList& species
+)
 {
     // a misspelt keyword would silently give the defaults
     checkDemKeywords(dict, allowedKeywords, "graphics", false);
@@ -92,6 +97,17 @@ Foam::demGraphicsSettings Foam::readDemGraphicsSettings(const dictionary& dict)
         const dictionary& cd = dict.subDict("colours");
         for (const entry& e : cd)
         {
+            // a colour of no species would silently never be drawn
+            if (!species.found(e.keyword()))
+            {
+                bool typo = false;
+                const word best = demKeywords::closest(e.keyword(), species, typo);
+                FatalIOErrorInFunction(cd)
+                    << "graphics colours: '" << e.keyword() << "' is not a species"
+                    << (typo ? " (did you mean '" + best + "'?)" : std::string()).c_str()
+                    << "; species: " << demKeywords::list(species).c_str()
+                    << exit(FatalIOError);
+            }
             const vector c = cd.get<vector>(e.keyword());
             if (cmptMin(c) < 0 || cmptMax(c) > 1)
             {

@@ -22,6 +22,9 @@ Description
         colours      | species name -> (r g b), each in [0, 1]  | graphic process's
     \endtable
 
+    A colour for a name that is not a species of 'species' is refused (it
+    would never be drawn), naming the species and the closest one.
+
     Only one of interval and timeInterval may be given. Frames are taken at
     the end of a case time step, so an interval shorter than the case time
     step gives one frame per case time step (the log says so).
@@ -63,8 +66,13 @@ struct demGraphicsSettings
 
 
 //- Read and check the 'graphics' dictionary (FatalIOError naming the file,
-//  the keyword and the allowed values on a bad entry)
-demGraphicsSettings readDemGraphicsSettings(const dictionary& dict);
+//  the keyword and the allowed values on a bad entry); species: the names
+//  that 'colours' may give a colour
+demGraphicsSettings readDemGraphicsSettings
+(
+    const dictionary& dict,
+    const wordList& species
+);
 
 } // End namespace Foam
 

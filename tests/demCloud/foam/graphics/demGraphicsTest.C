@@ -1,8 +1,8 @@
 // The solver's side of the graphic process: frames round-trip through their
 // file format; a stalled writer makes the solver coalesce frames (counted)
 // and never wait; bad 'graphics' entries name the file, the keyword and the
-// allowed values; a run hands over a frame every interval with the solver's
-// particle count and ends with its end marker.
+// allowed values (a colour must name a species); a run hands over a frame
+// every interval with the solver's particle count and ends with its end marker.
 #include "../demFoamTestSupport.H"
 #include "demGraphicsFrame.H"
 #include "demGraphicsSpool.H"
@@ -142,6 +142,7 @@ TEST(demGraphicsSpool, stalledWriterCoalescesFramesAndTheSolverNeverWaits)
 
 TEST(demGraphicsSettings, badEntriesNameTheKeywordAndTheAllowedValues)
 {
+    const wordList species({"N3", "A3"});
     struct badCase { std::string entries, expect; };
     for (const badCase& b :
     {
@@ -154,16 +155,42 @@ TEST(demGraphicsSettings, badEntriesNameTheKeywordAndTheAllowedValues)
         badCase{"sliceNormal (0 0 0);", "Keyword 'sliceNormal'"},
         badCase{"colours { A3 (2 0 0); }", "Keyword 'A3' = (2 0 0) is out of range"},
         badCase{"intreval 100;", "unknown keyword 'intreval' (did you mean 'interval'?)"},
+        // a colour of no species would never be drawn
+        badCase{"colours { N3 (1 0 0); A33 (0 0 1); }",
+                "graphics colours: 'A33' is not a species (did you mean 'A3'?); species: N3 A3"},
+        badCase{"colours { glass (0 0 1); }", "graphics colours: 'glass' is not a species; species: N3 A3"},
     })
     {
         const dictionary d = demTest::dictFromString(b.entries);
-        const std::string msg = demTest::fatalMessage([&] { readDemGraphicsSettings(d); });
+        const std::string msg = demTest::fatalMessage([&] { readDemGraphicsSettings(d, species); });
         EXPECT_NE(msg.find(b.expect), std::string::npos) << b.entries << ": " << msg;
     }
-    const demGraphicsSettings s = readDemGraphicsSettings(demTest::dictFromString(""));
+    const demGraphicsSettings s = readDemGraphicsSettings(demTest::dictFromString(""), species);
     EXPECT_EQ(s.interval, 100);
     EXPECT_EQ(s.timeInterval, 0);
     EXPECT_EQ(s.axis, "z");
+    const demGraphicsSettings c = readDemGraphicsSettings
+    (
+        demTest::dictFromString("colours { A3 (0 0 1); N3 (1 0 0); }"), species
+    );
+    EXPECT_EQ(c.colours.size(), 2);
+    EXPECT_EQ(c.colours["A3"], vector(0, 0, 1));
+}
+
+
+TEST(demCloud, graphicsColourOfNoSpeciesIsRefused)
+{
+    auto c = demTest::meshedDemBox();
+    ASSERT_EQ(c->run("demInsertParticles"), 0);
+    ASSERT_EQ
+    (
+        c->run("echo 'graphics { colours { N4 (1 0 0); } }' >> constant/demCloudProperties"),
+        0
+    );
+    const std::string msg = demTest::fatalMessage([&] { demCloud cloud(c->mesh()); });
+    EXPECT_NE(msg.find("graphics colours: 'N4' is not a species (did you mean 'N3'?); "
+        "species: N3 A3"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("demCloudProperties"), std::string::npos) << msg;
 }
 
 
