@@ -64,4 +64,24 @@ BAD
     grep -q "unknown keyword 'switchVelocty' (did you mean 'switchVelocity'?)" "$c/log.bad" \
         || { echo "FAIL: no clear error for switchVelocty:"; tail -15 "$c/log.bad"; exit 1; }
     echo "refused as expected: switchVelocty"
+    # the option's own level too: with the coefficients in <type>Coeffs, a misspelt 'active'
+    sed -n '1,2p' "$work/fvOptions.good" > "$c/system/fvOptions"
+    cat >> "$c/system/fvOptions" <<'DICT'
+{
+    type            demOscillatingPressureGradient;
+    activ           yes;
+    demOscillatingPressureGradientCoeffs
+    {
+        selectionMode all; fields (U); direction (1 0 0); gradient 1;
+        probeLocation (0.5 0.525 0.05); switchVelocity 0.8;
+    }
+}
+DICT
+    if ( cd "$c" && demPimpleFoam > log.bad 2>&1 ); then
+        echo "FAIL: activ was accepted"; exit 1
+    fi
+    grep -q "fvOption drive: unknown keyword 'activ' (did you mean 'active'?)" "$c/log.bad" \
+        && grep -q "system/fvOptions" "$c/log.bad" \
+        || { echo "FAIL: no clear error for activ:"; tail -15 "$c/log.bad"; exit 1; }
+    echo "refused as expected: activ"
 fi

@@ -26,7 +26,6 @@ namespace fv
 
 void Foam::fv::demOscillatingPressureGradient::readCoeffs()
 {
-    checkDriveKeywords({"gradient", "switchVelocity", "probeLocation", "initialSign"});
     readDriveCoeffs();
     gradient_ = readPositive("gradient");
     switchVelocity_ = readPositive("switchVelocity");
@@ -131,7 +130,11 @@ Foam::fv::demOscillatingPressureGradient::demOscillatingPressureGradient
     const fvMesh& mesh
 )
 :
-    demUniformPressureGradient(sourceName, modelType, dict, mesh),
+    demUniformPressureGradient
+    (
+        sourceName, modelType, dict, mesh,
+        {"gradient", "switchVelocity", "probeLocation", "initialSign"}
+    ),
     gradient_(0),
     probeLocation_(Zero),
     switchVelocity_(0),
@@ -190,6 +193,8 @@ void Foam::fv::demOscillatingPressureGradient::correct(volVectorField&)
 
 bool Foam::fv::demOscillatingPressureGradient::read(const dictionary& dict)
 {
+    // a changed fvOptions is checked as at the start
+    checkDriveKeywords(dict);
     if (cellSetOption::read(dict))
     {
         readCoeffs();

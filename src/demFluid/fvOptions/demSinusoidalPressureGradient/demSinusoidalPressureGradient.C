@@ -24,7 +24,6 @@ namespace fv
 
 void Foam::fv::demSinusoidalPressureGradient::readCoeffs()
 {
-    checkDriveKeywords({"amplitude", "frequency", "phase"});
     readDriveCoeffs();
     amplitude_ = readPositive("amplitude");
     frequency_ = readPositive("frequency");
@@ -40,7 +39,11 @@ Foam::fv::demSinusoidalPressureGradient::demSinusoidalPressureGradient
     const fvMesh& mesh
 )
 :
-    demUniformPressureGradient(sourceName, modelType, dict, mesh),
+    demUniformPressureGradient
+    (
+        sourceName, modelType, dict, mesh,
+        {"amplitude", "frequency", "phase"}
+    ),
     amplitude_(0),
     frequency_(0),
     phase_(0)
@@ -73,6 +76,8 @@ Foam::vector Foam::fv::demSinusoidalPressureGradient::drive
 
 bool Foam::fv::demSinusoidalPressureGradient::read(const dictionary& dict)
 {
+    // a changed fvOptions is checked as at the start
+    checkDriveKeywords(dict);
     if (cellSetOption::read(dict))
     {
         readCoeffs();

@@ -8,16 +8,90 @@
 #include "fvMatrices.H"
 
 
+const Foam::dictionary& Foam::fv::demUniformPressureGradient::checkedOptionDict
+(
+    const word& sourceName,
+    const word& modelType,
+    const dictionary& dict,
+    const wordList& driveKeys
+)
+{
+    // What OpenFOAM v1912 reads: type and libs (fv::option::New), active,
+    // log and <type>Coeffs (fv::option) from the option's dictionary;
+    // selectionMode, its cellSet, cellZone or points, timeStart and duration
+    // (cellSetOption) from the coefficients. Nothing reads 'name': the
+    // option's name is its keyword in fvOptions.
+    const word coeffsName(modelType + "Coeffs");
+    const wordList outer{"type", "libs", "active", "log", coeffsName};
+    wordList coeffs
+    {
+        "selectionMode", "cellSet", "cellZone", "points", "timeStart", "duration",
+        "fields", "direction"
+    };
+    coeffs.append(driveKeys);
+    const word context("fvOption " + sourceName);
+
+    const entry* ce = dict.findEntry(coeffsName, keyType::LITERAL);
+    if (!ce)
+    {
+        // the coefficients are the option's dictionary itself
+        wordList valid(outer);
+        valid.append(coeffs);
+        checkDemKeywords(dict, valid, context, false);
+        return dict;
+    }
+    if (!ce->isDict())
+    {
+        FatalIOErrorInFunction(dict)
+            << context << ": keyword '" << coeffsName << "' must be a "
+            << "sub-dictionary (the option's coefficients)" << exit(FatalIOError);
+    }
+    // with <type>Coeffs given, each keyword is read on one level only
+    const dictionary& cd = ce->dict();
+    for (const entry& e : dict)
+    {
+        if (coeffs.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << context << ": keyword '" << e.keyword() << "' is not read "
+                << "here: with '" << coeffsName << "' given, it is read from "
+                << "there; keywords here: " << demKeywords::list(outer).c_str()
+                << exit(FatalIOError);
+        }
+    }
+    for (const entry& e : cd)
+    {
+        if (outer.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(cd)
+                << context << ": keyword '" << e.keyword() << "' is not read in '"
+                << coeffsName << "': it belongs to the option's dictionary; "
+                << "keywords here: " << demKeywords::list(coeffs).c_str()
+                << exit(FatalIOError);
+        }
+    }
+    checkDemKeywords(dict, outer, context, false);
+    checkDemKeywords(cd, coeffs, context + " " + coeffsName, false);
+    return dict;
+}
+
+
 Foam::fv::demUniformPressureGradient::demUniformPressureGradient
 (
     const word& sourceName,
     const word& modelType,
     const dictionary& dict,
-    const fvMesh& mesh
+    const fvMesh& mesh,
+    const wordList& driveKeys
 )
 :
-    cellSetOption(sourceName, modelType, dict, mesh),
-    direction_(Zero)
+    cellSetOption
+    (
+        sourceName, modelType,
+        checkedOptionDict(sourceName, modelType, dict, driveKeys), mesh
+    ),
+    direction_(Zero),
+    driveKeys_(driveKeys)
 {}
 
 
@@ -46,18 +120,10 @@ void Foam::fv::demUniformPressureGradient::readDriveCoeffs()
 
 void Foam::fv::demUniformPressureGradient::checkDriveKeywords
 (
-    const wordList& driveKeys
+    const dictionary& dict
 ) const
 {
-    // the keywords fv::option and cellSetOption read (coeffs_ is the option's
-    // dictionary itself unless a <type>Coeffs sub-dictionary is given)
-    wordList valid
-    {
-        "type", "active", "log", "selectionMode", "cellSet", "cellZone", "points",
-        "timeStart", "duration", word(modelType_ + "Coeffs"), "fields", "direction"
-    };
-    valid.append(driveKeys);
-    checkDemKeywords(coeffs_, valid, "fvOption " + name_, false);
+    checkedOptionDict(name_, modelType_, dict, driveKeys_);
 }
 
 

@@ -21,6 +21,14 @@ Description
         direction       (0 0 1);    // drive direction (normalised)
     \endverbatim
 
+    Every keyword of the option's dictionary is checked before OpenFOAM
+    reads any (a misspelt one would keep its default): the option's own
+    level takes what fv::option reads there (type, libs, active, log,
+    <type>Coeffs); the coefficients, the <type>Coeffs sub-dictionary if
+    given, else that same level, take what cellSetOption reads
+    (selectionMode, cellSet, cellZone, points, timeStart, duration), fields,
+    direction and the drive's own keywords.
+
 SourceFiles
     demUniformPressureGradient.C
 \*---------------------------------------------------------------------------*/
@@ -44,12 +52,24 @@ protected:
         //- Unit drive direction
         vector direction_;
 
+        //- The derived drive's coefficient keywords
+        const wordList driveKeys_;
+
+        //- dict, after its keywords and those of its coefficients are
+        //  checked (for the initialiser list: before cellSetOption reads)
+        static const dictionary& checkedOptionDict
+        (
+            const word& sourceName,
+            const word& modelType,
+            const dictionary& dict,
+            const wordList& driveKeys
+        );
+
         //- Read 'fields' and 'direction' (FatalIOError naming the keyword)
         void readDriveCoeffs();
 
-        //- Refuse keywords of coeffs_ other than the fvOption's own
-        //  (selection, timing), 'fields', 'direction' and the drive's
-        void checkDriveKeywords(const wordList& driveKeys) const;
+        //- Check the keywords of dict, the option's dictionary given to read()
+        void checkDriveKeywords(const dictionary& dict) const;
 
         //- A keyword of coeffs_ that must be > 0
         scalar readPositive(const word& key) const;
@@ -60,12 +80,14 @@ protected:
 
 public:
 
+        //- driveKeys: the derived drive's coefficient keywords
         demUniformPressureGradient
         (
             const word& sourceName,
             const word& modelType,
             const dictionary& dict,
-            const fvMesh& mesh
+            const fvMesh& mesh,
+            const wordList& driveKeys
         );
 
         virtual ~demUniformPressureGradient() = default;
