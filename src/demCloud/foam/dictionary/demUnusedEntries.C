@@ -4,45 +4,43 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demUnusedEntries.H"
-
-#include <map>
-#include <set>
-#include <utility>
+#include "demWallPatches.H"
 
 namespace
 {
 using namespace Foam;
 
-//- The keywords each wallPairs entry gives, by (wall material, species)
-//  (entries readDemWallPairTable refuses do not get here)
-std::map<std::pair<int, int>, std::set<std::string>> wallPairKeys
-(
-    const dictionary& cloudDict,
-    const dem::demSpeciesTable& table
-)
+//- Whether the wallPairs entry of wall material w and species s gives key
+//  (the table holds what readDemWallPairTable read: one parser)
+bool wallPairGives(const dem::demSpeciesTable& table, int w, int s, const std::string& key)
 {
-    std::map<std::pair<int, int>, std::set<std::string>> keys;
-    const dictionary* pairs = cloudDict.findDict("wallPairs");
-    if (!pairs) return keys;
-    for (const entry& e : *pairs)
+    const dem::pairOverride* o = table.wallOverride(w, s);
+    if (!o) return false;
+    if (key == "e") return bool(o->restitution);
+    if (key == "mu") return bool(o->friction);
+    if (key == "muR") return bool(o->rollingFriction);
+    if (key == "kn") return bool(o->kn);
+    return false;
+}
+
+//- Why a wall's keyword of another motion or geometry is not read
+std::string wallKeyReason(const word& key, const word& motion, const word& geometry)
+{
+    const std::string m = "motion " + motion;
+    const std::string g = "geometry " + geometry;
+    if (key == "U") return m + ": only a translating wall has a surface velocity U";
+    if (key == "omega" || key == "revolutionsPerSecond")
     {
-        if (!e.isDict()) continue;
-        const std::string key = e.keyword();
-        const auto dash = key.find('-');
-        if (dash == std::string::npos) continue;
-        int w = -1, s = -1;
-        for (int k = 0; k < table.nWallMaterials(); ++k)
-        {
-            if (table.wall(k).name == key.substr(0, dash)) w = k;
-        }
-        for (int k = 0; k < table.nSpecies(); ++k)
-        {
-            if (table.species(k).name == key.substr(dash + 1)) s = k;
-        }
-        if (w < 0 || s < 0) continue;
-        for (const entry& k : e.dict()) keys[{w, s}].insert(k.keyword());
+        return m + ": only a rotating wall has an angular speed";
     }
-    return keys;
+    if (key == "startTime") return m + ": a fixed wall has no motion to start";
+    if (key == "origin" || key == "axis")
+    {
+        return m + ", " + g + ": only a rotating wall or a cylinder has an axis";
+    }
+    if (key == "radius") return g + ": only a cylinder has a radius";
+    if (key == "point" || key == "normal") return g + ": only a plane has a point and a normal";
+    return m + ", " + g + ": not read";
 }
 
 } // End anonymous namespace
@@ -64,11 +62,9 @@ std::vector<Foam::demUnusedEntry> Foam::findDemUnusedEntries
     const bool noRolling = opt.rolling == rollingModelType::none;
     const int nS = table.nSpecies();
     const int nW = table.nWallMaterials();
-    const auto pairKeys = wallPairKeys(cloudDict, table);
     auto pairGives = [&](int w, int s, const char* key)
     {
-        const auto it = pairKeys.find({w, s});
-        return it != pairKeys.end() && it->second.count(key) > 0;
+        return wallPairGives(table, w, s, key);
     };
     auto add = [&](const std::string& scope, const char* key, const std::string& reason)
     {
@@ -189,13 +185,35 @@ std::vector<Foam::demUnusedEntry> Foam::findDemUnusedEntries
         }
     }
 
-    for (const auto& p : pairKeys)
+    for (int w = 0; w < nW; ++w)
     {
-        const std::string scope =
-            "wallPairs " + table.wall(p.first.first).name + "-"
-          + table.species(p.first.second).name;
-        if (!linear && p.second.count("kn")) add(scope, "kn", hm + " takes its stiffness from E and nu");
-        if (noRolling && p.second.count("muR")) add(scope, "muR", noneRoll);
+        for (int i = 0; i < nS; ++i)
+        {
+            const std::string scope =
+                "wallPairs " + table.wall(w).name + "-" + table.species(i).name;
+            if (!linear && pairGives(w, i, "kn")) add(scope, "kn", hm + " takes its stiffness from E and nu");
+            if (noRolling && pairGives(w, i, "muR")) add(scope, "muR", noneRoll);
+        }
+    }
+
+    // A wall's keywords of another motion or geometry: what each one reads
+    // comes from demWallPatches, the reader
+    if (const dictionary* wallsDict = cloudDict.findDict("walls"))
+    {
+        for (const entry& e : *wallsDict)
+        {
+            if (!e.isDict()) continue;
+            const dictionary& d = e.dict();
+            const word motion = demWallMotionName(d);
+            const word geometry = demWallGeometryName(d);
+            const wordList byMotion = demWallMotionKeywords(motion);
+            const wordList byGeometry = demWallGeometryKeywords(geometry);
+            for (const word& key : demWallChoiceKeywords())
+            {
+                if (!d.found(key) || byMotion.found(key) || byGeometry.found(key)) continue;
+                add("walls " + e.keyword(), key.c_str(), wallKeyReason(key, motion, geometry));
+            }
+        }
     }
 
     // Top-level entries that only some choices read
