@@ -464,52 +464,30 @@ void Foam::demProcessorExchange::unpackState
 
 bool Foam::demProcessorExchange::globalRebuild(bool localNeedsRebuild)
 {
-    startRound(localNeedsRebuild);
-    return finishRound();
-}
-
-
-bool Foam::demProcessorExchange::startRound(bool localNeedsRebuild)
-{
     // The decision and this step's ghost state in one round: if the answer
     // is a rebuild, the state received is not used (rebuild sends it anew)
     const scalar t0 = clock_.elapsedTime();
     const dem::demSystem* s = system_;
-    roundRouted_ = s && routedSize_ >= 0;
-    localRebuild_ = localNeedsRebuild;
-    if (roundRouted_ && flagInState_)
+    const bool routed = s && routedSize_ >= 0;
+    bool rebuild = localNeedsRebuild;
+    if (routed && flagInState_)
     {
         // the neighbours are all the processors: their flags are the or
         const double flag = localNeedsRebuild ? 1 : 0;
         postState(*s, send1_, recv1_, out1_, in1_, tagState1, &flag);
-    }
-    else
-    {
-        if (roundRouted_)
-        {
-            postState(*s, send1_, recv1_, out1_, in1_, tagState1);
-        }
-        comms_->startOr(localNeedsRebuild);
-    }
-    exchangeTime_ += clock_.elapsedTime() - t0;
-    return true;
-}
-
-
-bool Foam::demProcessorExchange::finishRound()
-{
-    const scalar t0 = clock_.elapsedTime();
-    bool rebuild = localRebuild_;
-    if (roundRouted_ && flagInState_)
-    {
         comms_->waitAll();
         forAll(neighbours_, n) rebuild = rebuild || in1_[n][0] != 0;
     }
     else
     {
+        if (routed)
+        {
+            postState(*s, send1_, recv1_, out1_, in1_, tagState1);
+        }
+        comms_->startOr(localNeedsRebuild);
         rebuild = comms_->waitAll();
     }
-    stateReceived_ = roundRouted_ && !rebuild;
+    stateReceived_ = routed && !rebuild;
     exchangeTime_ += clock_.elapsedTime() - t0;
     return rebuild;
 }

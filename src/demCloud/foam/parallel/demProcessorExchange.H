@@ -130,11 +130,6 @@ class demProcessorExchange
         //  rebuild decision (globalRebuild) and waits to be unpacked
         bool stateReceived_;
 
-        //- Between startRound and finishRound: this processor's own answer
-        //  and whether the round went out with the state
-        bool localRebuild_ = false;
-        bool roundRouted_ = false;
-
         //- Check particle count, mass and id set at every step
         bool checkEveryStep_;
 
@@ -158,8 +153,7 @@ class demProcessorExchange
         label nRebuilds_;
         label nOwned_, nGhosts_;     //!< on this processor, last rebuild
 
-        //- Wall time spent in the exchange (incl. waiting for neighbours;
-        //  not the kernel's work between startRound and finishRound)
+        //- Wall time spent in the exchange (incl. waiting for neighbours)
         clockTime clock_;
         scalar exchangeTime_;
 
@@ -262,11 +256,6 @@ public:
             //- All processors rebuild together; the decision travels with
             //  the ghost state of the step (used by update())
             virtual bool globalRebuild(bool localNeedsRebuild);
-
-            //- The same in two halves: post the round (the kernel computes
-            //  its owned pairs meanwhile), then wait for it
-            virtual bool startRound(bool localNeedsRebuild);
-            virtual bool finishRound();
 
             //- Migration, then new ghosts (particle storage changes)
             virtual void rebuild(dem::demSystem& s);

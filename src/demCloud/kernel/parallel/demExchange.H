@@ -49,13 +49,6 @@ public:
     //- Whether all processors rebuild their neighbour lists this step
     virtual bool globalRebuild(bool localNeedsRebuild) = 0;
 
-    //- globalRebuild in two halves, so that the kernel can work on its
-    //  owned particles while the messages travel: startRound posts them and
-    //  returns true (false: not supported, call globalRebuild), finishRound
-    //  waits and returns the decision
-    virtual bool startRound(bool /*localNeedsRebuild*/) { return false; }
-    virtual bool finishRound() { return false; }
-
     //- At a rebuild: migrate particles and rebuild the ghosts
     virtual void rebuild(demSystem& s) = 0;
 

@@ -97,26 +97,6 @@ struct contactSprings
     unsigned char has = 0;
 };
 
-//- What a pair contact adds to its first particle a: the force F, the
-//  tangential arm n x Ft (a receives -r_a of it) and the rolling torque M;
-//  b receives -F, -r_b (n x Ft) and -M
-struct pairShare
-{
-    vec3 F;
-    vec3 tn;
-    vec3 M;
-};
-
-//- A pair slot's springs before the force pass that ran ahead of the
-//  exchange (restored if the step turns out to rebuild)
-struct savedSpring
-{
-    std::uint32_t k;
-    std::uint8_t has;
-    vec3 hist;
-    vec3 roll;
-};
-
 //- A kick factor (1 - exp(-beta h/m))/beta and the (beta, m) it is for
 struct kickFactorMemo
 {
@@ -151,21 +131,6 @@ private:
     struct pairConstants { double mEff; double rEff; };
     std::vector<pairConstants> pairConst_;
     std::vector<std::pair<particleId, particleId>> pairKeys_;
-    //- Parallel runs: the pair forces are split around the ghosts' state
-    //  round, so that the messages travel while the owned pairs are computed.
-    //  An owned particle with a ghost partner is a boundary particle; each
-    //  particle's whole sum is made in one of the two passes, in list order
-    //  (the same bits as one pass). Per slot, set at list builds:
-    static constexpr std::uint8_t phaseBoth = 0;   //!< two inner particles: before
-    static constexpr std::uint8_t phaseKeepA = 1;  //!< a boundary, b inner: before, a's share kept
-    static constexpr std::uint8_t phaseKeepB = 2;  //!< b boundary, a inner: before, b's share kept
-    static constexpr std::uint8_t phaseAfter = 3;  //!< a ghost or two boundary particles: after
-    std::vector<std::uint8_t> pairPhase_;
-    std::vector<std::uint32_t> pairsAfterExchange_;   //!< slots of phases 1-3, in list order
-    std::vector<pairShare> pairShares_;                //!< kept shares, parallel to it
-    std::vector<savedSpring> specSaved_;     //!< springs the early pass changed
-    std::vector<std::uint32_t> specOpened_;  //!< slots whose spring it opened
-    std::vector<vec3> fNext_, tNext_;        //!< its force and torque sums
     std::vector<std::pair<std::uint32_t, particleId>> planeKeys_;
     std::vector<std::pair<std::uint32_t, particleId>> cylKeys_;
     std::vector<wallSlot> planeSlots_;
@@ -225,19 +190,7 @@ private:
     //- Pair contacts (demSystemPairForces.C): dispatch on the model once,
     //  then the loop over the pair list
     void pairForces(double dtHist);
-    //  (Phase 0: every slot; 1: before the ghosts' state, 2: after it)
-    template<class Model, class Roll, int Phase> void pairLoop(double dtHist);
-    template<int Phase> void pairForcesPhase(double dtHist);
-    //- The slots' phases of the split pair pass (at list builds)
-    void classifyPairsForOverlap();
-    //- The split force evaluation: bodies and owned pairs while the ghosts'
-    //  state travels, then the rest; undo the first if the step rebuilds
-    void forcesBeforeExchange(double dtHist);
-    //- The step goes on (no rebuild): the early sums become P.f, P.torque
-    //  (before the ghosts' state, with their forces, is unpacked into them)
-    void commitForcesBeforeExchange();
-    void forcesAfterExchange(double dtHist);
-    void undoForcesBeforeExchange();
+    template<class Model, class Roll> void pairLoop(double dtHist);
     //- Wall contacts (demSystemWallForces.C)
     void wallForces(double dtHist);
     template<class Model, class Roll> void wallLoop(double dtHist);

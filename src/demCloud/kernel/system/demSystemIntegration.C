@@ -13,7 +13,6 @@ Description
 #include <cmath>
 #include <limits>
 #include <sstream>
-#include <stdexcept>
 
 namespace
 {
@@ -172,21 +171,20 @@ double halfKickDrift
     return maxDisp2;
 }
 
-// The end-of-step velocities of every particle (ghosts included; only the
-// ghosts with ghostsOnly) predicted again after the exchange: ghosts carry
-// their owner's half-kicked velocity and old force, so the same expression as
-// on the owner gives bit-identical dashpots
+// The end-of-step velocities of every particle (ghosts included) predicted
+// again after the exchange: ghosts carry their owner's half-kicked velocity
+// and old force, so the same expression as on the owner gives bit-identical
+// dashpots
 template<bool Drag>
 void predictEnd
 (
     const Foam::dem::demParticles& P, Foam::dem::vec3* __restrict vEnd,
     Foam::dem::vec3* __restrict wEnd, Foam::dem::kickFactorMemo* __restrict kv0,
-    Foam::dem::kickFactorMemo* __restrict kw0, double h, bool ghostsOnly
+    Foam::dem::kickFactorMemo* __restrict kw0, double h
 )
 {
     using Foam::dem::vec3;
     const std::size_t M = P.size();
-    const unsigned char* __restrict ghost = P.ghost.data();
     const vec3* __restrict v = P.v.data();
     const vec3* __restrict w = P.omega.data();
     const vec3* __restrict f = P.f.data();
@@ -195,7 +193,6 @@ void predictEnd
     const double* __restrict I = P.inertia.data();
     for (std::size_t i = 0; i < M; ++i)
     {
-        if (ghostsOnly && !ghost[i]) continue;
         if (Drag)
         {
             vEnd[i] = v[i] + kick(P, i, memoKickFactor(kv0[i], h, m[i], P.dragCoeff[i]));
@@ -302,30 +299,9 @@ void Foam::dem::demSystem::substep()
         throw numericalError(os.str(), P.id[i], step_);
     }
     bool needBuild = !track || 4*maxDisp2 > skin_*skin_;
-    // the owned pairs' forces computed while the ghosts' state travels (the
-    // lists of this step are the last build's unless some processor rebuilds)
-    bool early = false;
     if (exchange_)
     {
-        if (exchange_->startRound(needBuild))
-        {
-            early = !needBuild && !needRebuild_ && x0_.size() == N && !recordContacts_
-                && pairPhase_.size() == pairs_.size();
-            if (early) forcesBeforeExchange(dt);
-            needBuild = exchange_->finishRound();
-            if (early && needBuild)
-            {
-                // another processor rebuilds: the springs as they were
-                // (migrating particles take them along)
-                undoForcesBeforeExchange();
-                early = false;
-            }
-            if (early) commitForcesBeforeExchange();
-        }
-        else
-        {
-            needBuild = exchange_->globalRebuild(needBuild);
-        }
+        needBuild = exchange_->globalRebuild(needBuild);
         if (needBuild)
         {
             exchange_->rebuild(*this);
@@ -337,39 +313,25 @@ void Foam::dem::demSystem::substep()
     }
     if (needBuild || needRebuild_ || x0_.size() != P.size())
     {
-        if (early)
-        {
-            // update() keeps the storage; the early sums are in P.f already
-            throw std::logic_error("demSystem: the exchange's update changed the particle"
-                " storage after the owned pairs were computed");
-        }
         rebuild();
     }
     if (exchange_ || vEnd_.size() != P.size())
     {
         // particles migrated / ghosts refreshed: predict again (f, torque
-        // travel with the particles); without a migration the owned ones
-        // keep the prediction of the drift, which is the same expression
+        // travel with the particles)
         vEnd_.resize(P.size());
         wEnd_.resize(P.size());
         if (drag || anyFluidDrag(P))
         {
             sizeKickMemo();
-            predictEnd<true>(P, vEnd_.data(), wEnd_.data(), kickV_.data(), kickW_.data(), h, early);
+            predictEnd<true>(P, vEnd_.data(), wEnd_.data(), kickV_.data(), kickW_.data(), h);
         }
         else
         {
-            predictEnd<false>(P, vEnd_.data(), wEnd_.data(), nullptr, nullptr, h, early);
+            predictEnd<false>(P, vEnd_.data(), wEnd_.data(), nullptr, nullptr, h);
         }
     }
-    if (early)
-    {
-        forcesAfterExchange(dt);
-    }
-    else
-    {
-        computeForces(dt);
-    }
+    computeForces(dt);
     // the coupling sets drag only between steps, but migrated particles carry theirs
     const bool dragEnd = drag || (exchange_ && anyFluidDrag(P));
     if (dragEnd) sizeKickMemo();

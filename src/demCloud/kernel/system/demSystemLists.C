@@ -110,7 +110,6 @@ void Foam::dem::demSystem::rebuild()
     }
 
     buildWallCandidates();
-    if (exchange_) classifyPairsForOverlap();
 
     x0_ = P.x;
     needRebuild_ = false;
