@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Two builds of the solvers (e.g. before and after a change) on one of parallelScaling.py's
 # scenes, serially and on 2 ranks, interleaved (old 1, new 1, old 2, new 2, ...); the fastest
-# of R rounds of each, wall seconds of the solver process including its start.
+# of R rounds of each, wall seconds of the solver process including its start (and, per run,
+# the solver's DEM wall seconds per simulated second, printed by each round's line).
 #
 # Usage: bench/parallelScaling/compareBuilds.sh OLD_PLATFORM_DIR NEW_PLATFORM_DIR [R] [SCENE|CASE]
 #   *_PLATFORM_DIR: a platforms/linux64GccDPInt32Opt folder (bin/ with the solver, and lib/)
@@ -60,7 +61,10 @@ for ((k = 0; k < R; ++k)); do
             dir=$old; [ $b = new ] && dir=$new
             s=$(run "$dir" $np)
             T[$b$np]="${T[$b$np]:-} $s"
-            echo "round $((k + 1)): $b, $np rank(s): $s s"
+            # the solver's own DEM time (slowest rank), without start-up and writes
+            d=$(grep -o 'DEM wall time per simulated s [0-9.e+-]*' log.compare | tail -1 \
+                | awk '{print $NF}')
+            echo "round $((k + 1)): $b, $np rank(s): $s s, DEM ${d:--} s per simulated s"
         done
     done
 done
