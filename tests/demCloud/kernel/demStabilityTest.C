@@ -319,3 +319,42 @@ TEST(DemStability, NegativeSkinIsRefused)
         EXPECT_NE(e.allowed().find("[0, inf)"), std::string::npos);
     }
 }
+
+// A contact too soft for the impact: the centre would reach the wall (overlap
+// = radius) and, a little later, leave the wall's candidates and the domain
+// unseen. The step stops with the particle and the cure; an impact the
+// spring holds passes and bounces.
+TEST(DemStability, ParticleReachingAWallStopsTheRun)
+{
+    const demSpeciesTable t = linearTable(1e4, 1.0, 0.0);
+    demSettings set;
+    set.gravity = vec3::Zero();
+    // glass, d = 0.01 m: m = 1.31e-3 kg; overlap at rest v sqrt(m/kn) = 0.36 mm
+    // per m/s, the radius at 13.8 m/s
+    const auto impact = [&](double speed, long& steps)
+    {
+        demSystem sys(t, set);
+        sys.walls().addPlane(vec3::Zero(), vec3::UnitZ(), 0);
+        sys.addParticle(makeParticleId(2, 7), 0, 0.01, vec3(0, 0, 0.0051), vec3(0, 0, -speed));
+        sys.initialise(2e-6);
+        for (steps = 0; steps < 2000; ++steps) sys.step();
+        return sys.particles().v[0];
+    };
+    long steps = 0;
+    const vec3 back = impact(5, steps);
+    EXPECT_NEAR(back[2], 5, 1e-3*5) << "an elastic impact the spring holds bounces back";
+    try
+    {
+        impact(30, steps);
+        FAIL() << "a 30 m/s impact on kn = 1e4 N/m ran " << steps << " steps";
+    }
+    catch (const numericalError& e)
+    {
+        const std::string msg = e.what();
+        EXPECT_EQ(e.particle(), makeParticleId(2, 7));
+        EXPECT_LT(steps, 200) << "stopped within the contact, not after it";
+        EXPECT_NE(msg.find("reached plane wall 0"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("origId 7"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("kn or E"), std::string::npos) << msg;
+    }
+}

@@ -156,6 +156,8 @@ Foam::demFluidCoupling::demFluidCoupling(const fvMesh& mesh, demCloud& cloud)
             }}
         );
     }
+    // the drag this coupling sets must reach the ghosts at every step
+    cloud.exchangeFluidState();
     Info<< "demFluidCoupling: mode "
         << (mode_ == couplingMode::twoWay ? "twoWay" : mode_ == couplingMode::oneWay ? "oneWay" : "none")
         << ", drag " << d.get<word>("drag") << ", void fraction "

@@ -587,6 +587,15 @@ void Foam::demCloud::evolve()
             << label(dem::origIdOf(err.particle())) << ": " << err.what()
             << exit(FatalError);
     }
+    catch (const dem::parameterError& err)
+    {
+        // a setting that a state reached in the run makes invalid (e.g. the
+        // neighbour grid of a periodic box): an error, not a terminate
+        FatalErrorInFunction
+            << "Cloud " << cloudName_ << ", time " << mesh_.time().timeName()
+            << ", DEM step " << system_->stepIndex() << ": " << err.what()
+            << exit(FatalError);
+    }
     wallTime_ += clock_.elapsedTime() - t0;
     if (exchange_) exchangeWallTime_ += exchange_->exchangeTime() - exchange0;
     simulatedSinceStart_ += deltaT;
@@ -739,6 +748,20 @@ void Foam::demCloud::write()
             + demProgressTable::sig(mean > 0 ? maxOwn/mean : 1, 4)
             + "), ghosts per processor " + std::to_string(minGhost) + " .. "
             + std::to_string(maxGhost);
+        // the work of each processor (its DEM time less the exchange, which
+        // holds the waits): a spread here is what the others wait for
+        if (simulatedSinceStart_ > 0)
+        {
+            const scalar work = (wallTime_ - exchangeWallTime_)/simulatedSinceStart_;
+            const scalar maxWork = returnReduce(work, maxOp<scalar>());
+            const scalar meanWork = returnReduce(work, sumOp<scalar>())/Pstream::nProcs();
+            balance += "; work per simulated s " + demProgressTable::sig
+                (
+                    returnReduce(work, minOp<scalar>()), 4
+                )
+              + " .. " + demProgressTable::sig(maxWork, 4) + " s (imbalance max/mean "
+              + demProgressTable::sig(meanWork > 0 ? maxWork/meanWork : 1, 4) + ")";
+        }
     }
     else
     {

@@ -191,6 +191,13 @@ public:
 
         //- The processor exchange (parallel runs), else nullptr
         const demProcessorExchange* exchange() const { return exchange_.get(); }
+
+        //- A fluid coupling sets drag on the particles: each step's ghost
+        //  state then carries the fluid's fields too (parallel runs)
+        void exchangeFluidState()
+        {
+            if (exchange_) exchange_->exchangeFluidState(true);
+        }
         const std::vector<dem::speciesParams>& species() const { return species_; }
         dem::demSystem& system() { return *system_; }
         const dem::demSystem& system() const { return *system_; }

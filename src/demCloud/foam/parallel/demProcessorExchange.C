@@ -202,10 +202,11 @@ constexpr int tagState1 = 31430;
 constexpr int tagState2 = 31440;
 constexpr int tagSum = 31450;       // .. 31453: sumOverHolders
 
-//- Doubles per ghost in a state update: x, v, omega, f, torque, and the
-//  fluid's uFluid, omegaFluid, beta and beta_r that a ghost's predicted
-//  velocities need
-constexpr int stateDoubles = 23;
+//- Doubles per ghost in a state update: x, v, omega, f, torque, and, in a
+//  coupled run, the fluid's uFluid, omegaFluid, beta and beta_r that a
+//  ghost's predicted velocities need
+constexpr int stateDoublesSolid = 15;
+constexpr int stateDoublesFluid = 23;
 
 } // End anonymous namespace
 
@@ -296,6 +297,7 @@ Foam::demProcessorExchange::demProcessorExchange
     routedSize_(-1),
     stateReceived_(false),
     checkEveryStep_(checkEveryStep),
+    fluidState_(false),
     nGlobal0_(-1),
     mass0_(0),
     idSum0_(0),
@@ -400,28 +402,49 @@ void Foam::demProcessorExchange::postState
     // (with a flag: to every neighbour, the flag first)
     const dem::demParticles& P = s.particles();
     const label head = flag ? 1 : 0;
+    const int per = fluidState_ ? stateDoublesFluid : stateDoublesSolid;
     forAll(neighbours_, n)
     {
         if (recv[n].empty() && !flag) continue;
-        in[n].resize(head + stateDoubles*recv[n].size());
+        in[n].resize(head + per*recv[n].size());
         comms_->postReceive(n, in[n].data(), in[n].size()*sizeof(double), tag);
     }
     forAll(neighbours_, n)
     {
         if (send[n].empty() && !flag) continue;
         std::vector<double>& b = out[n];
-        b.resize(head + stateDoubles*send[n].size());
+        b.resize(head + per*send[n].size());
         double* d = b.data();
         if (flag) *d++ = *flag;
         for (const label i : send[n])
         {
-            for (const dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i], &P.uFluid[i], &P.omegaFluid[i]})
+            for (const dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i]})
             {
                 d[0] = (*v)[0]; d[1] = (*v)[1]; d[2] = (*v)[2];
                 d += 3;
             }
-            *d++ = P.dragCoeff[i];
-            *d++ = P.rotDragCoeff[i];
+            if (fluidState_)
+            {
+                for (const dem::vec3* v : {&P.uFluid[i], &P.omegaFluid[i]})
+                {
+                    d[0] = (*v)[0]; d[1] = (*v)[1]; d[2] = (*v)[2];
+                    d += 3;
+                }
+                *d++ = P.dragCoeff[i];
+                *d++ = P.rotDragCoeff[i];
+            }
+            else if (P.dragCoeff[i] != 0 || P.rotDragCoeff[i] != 0)
+            {
+                // the ghost would integrate without the drag its owner feels
+                FatalErrorInFunction
+                    << "DEM particle origProcId " << label(dem::origProcOf(P.id[i]))
+                    << " origId " << label(dem::origIdOf(P.id[i])) << " has a fluid drag "
+                    << "coefficient " << P.dragCoeff[i] << " (rotational "
+                    << P.rotDragCoeff[i] << ") but the processor exchange was not "
+                    << "asked to send the fluid's fields (exchangeFluidState): a "
+                    << "fluid coupling must be constructed before the first step"
+                    << abort(FatalError);
+            }
         }
         comms_->postSend(n, b.data(), b.size()*sizeof(double), tag);
     }
@@ -445,17 +468,25 @@ void Foam::demProcessorExchange::unpackState
         {
             if (i >= 0)
             {
-                for (dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i], &P.uFluid[i], &P.omegaFluid[i]})
+                for (dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i]})
                 {
                     (*v)[0] = d[0]; (*v)[1] = d[1]; (*v)[2] = d[2];
                     d += 3;
                 }
-                P.dragCoeff[i] = *d++;
-                P.rotDragCoeff[i] = *d++;
+                if (fluidState_)
+                {
+                    for (dem::vec3* v : {&P.uFluid[i], &P.omegaFluid[i]})
+                    {
+                        (*v)[0] = d[0]; (*v)[1] = d[1]; (*v)[2] = d[2];
+                        d += 3;
+                    }
+                    P.dragCoeff[i] = *d++;
+                    P.rotDragCoeff[i] = *d++;
+                }
             }
             else
             {
-                d += stateDoubles;
+                d += fluidState_ ? stateDoublesFluid : stateDoublesSolid;
             }
         }
     }

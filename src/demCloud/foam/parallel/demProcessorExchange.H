@@ -133,6 +133,12 @@ class demProcessorExchange
         //- Check particle count, mass and id set at every step
         bool checkEveryStep_;
 
+        //- The ghosts' state rounds carry the fluid's fields (uFluid,
+        //  omegaFluid, beta, beta_r): a coupled run. Without, a round
+        //  carries 15 doubles per ghost instead of 23 (a drum of 300 then
+        //  stays below the shared-memory eager limit)
+        bool fluidState_;
+
         //- The global count, mass and id sums they must keep
         label nGlobal0_;
         scalar mass0_, idSum0_, idSqSum0_;
@@ -217,6 +223,11 @@ public:
     // Member functions
 
         scalar haloWidth() const { return haloWidth_; }
+
+        //- Send the fluid's fields with each step's ghost state (the fluid
+        //  coupling asks for it; every processor the same)
+        void exchangeFluidState(bool on) { fluidState_ = on; }
+        bool fluidState() const { return fluidState_; }
         const labelList& neighbours() const { return neighbours_; }
         //- Particles that changed processor since this run started, all processors
         //  together (the same on every processor: from the rebuild's reduction)

@@ -127,14 +127,35 @@ struct linearSpringDashpot
 {
     static constexpr const char* typeName = "linearSpringDashpot";
 
+    //- The roots of the law that need only the overlap and the pair's
+    //  constants (the pair loop takes them in its geometry pass)
+    struct prelude { double sm; };
+
+    [[gnu::always_inline]] static inline prelude prepare
+    (
+        double /*delta*/, double mEff, double /*rEff*/
+    )
+    {
+        return {std::sqrt(mEff)};
+    }
+
     [[gnu::always_inline]] static inline contactForce evaluate
     (
         const pairParams& p, double delta, const vec3& n, const vec3& vrel,
-        const vec3& vdamp, double mEff, double /*rEff*/, double dt, vec3& hist
+        const vec3& vdamp, double mEff, double rEff, double dt, vec3& hist
+    )
+    {
+        return evaluate(p, prepare(delta, mEff, rEff), delta, n, vrel, vdamp, dt, hist);
+    }
+
+    [[gnu::always_inline]] static inline contactForce evaluate
+    (
+        const pairParams& p, const prelude& q, double delta, const vec3& n,
+        const vec3& vrel, const vec3& vdamp, double dt, vec3& hist
     )
     {
         contactForce c;
-        const double sm = std::sqrt(mEff);
+        const double sm = q.sm;
         const double vnd = vdamp.dot(n);
         c.Fn = clippedNormal(p.kn*delta - p.etaNFactor*sm*vnd, p.clipFn);
         c.kn = p.kn;
@@ -151,18 +172,39 @@ struct hertzMindlin
 {
     static constexpr const char* typeName = "hertzMindlin";
 
+    //- sqrt(R* delta) and, for the dashpots of both springs, sqrt(S m*) from
+    //  one root: sqrt(a m*)
+    struct prelude { double a; double sam; };
+
+    [[gnu::always_inline]] static inline prelude prepare
+    (
+        double delta, double mEff, double rEff
+    )
+    {
+        const double a = std::sqrt(rEff*delta);
+        return {a, std::sqrt(a*mEff)};
+    }
+
     [[gnu::always_inline]] static inline contactForce evaluate
     (
         const pairParams& p, double delta, const vec3& n, const vec3& vrel,
         const vec3& vdamp, double mEff, double rEff, double dt, vec3& hist
     )
     {
+        return evaluate(p, prepare(delta, mEff, rEff), delta, n, vrel, vdamp, dt, hist);
+    }
+
+    [[gnu::always_inline]] static inline contactForce evaluate
+    (
+        const pairParams& p, const prelude& q, double delta, const vec3& n,
+        const vec3& vrel, const vec3& vdamp, double dt, vec3& hist
+    )
+    {
         contactForce c;
-        const double a = std::sqrt(rEff*delta);
+        const double a = q.a;
         const double Sn = 2*p.Estar*a;
         const double St = 8*p.Gstar*a;
-        // sqrt(S m*) for both springs from one root: sqrt(a m*)
-        const double sam = std::sqrt(a*mEff);
+        const double sam = q.sam;
         const double gn = p.hertzDampN*sam;
         const double gt = p.hertzDampT*sam;
         const double vnd = vdamp.dot(n);

@@ -194,6 +194,9 @@ private:
     //- Wall contacts (demSystemWallForces.C)
     void wallForces(double dtHist);
     template<class Model, class Roll> void wallLoop(double dtHist);
+    //- Throw the numericalError of particle i whose centre reached analytic
+    //  wall w (kind 1 plane, 2 cylinder) at distance dist <= 0
+    [[noreturn]] void wallPassed(std::uint32_t i, int kind, std::uint32_t w, double dist) const;
     bool recorded(particleId a, particleId b) const;
     void buildWallCandidates();
     void checkInitialOverlaps() const;

@@ -58,10 +58,21 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
     // In blocks of slots (the partners' data stays in L1 between the passes):
     // pass 1, the distance filter, lists the block's slots in contact without
     // a branch on the (unpredictable) outcome, and an open contact loses its
-    // spring; pass 2 evaluates the law and scatters over those, in list order
+    // spring; then the block's contacts go through three short passes,
+    // geometry and kinematics, the law, the scatter in list order. A contact's
+    // whole chain (two roots and a division, then the law's roots) is longer
+    // than the core's reorder window: split, the independent contacts of a
+    // pass overlap. Each value is the same expression as in one pass, so the
+    // same bits.
     constexpr std::size_t block = 256;
     if (touching_.size() < block) touching_.resize(block);
     std::uint32_t* __restrict touching = touching_.data();
+    // per contact of the block: normal, overlap, relative velocities (mid-step,
+    // end of step), then force, n x Ft and the rolling torque
+    vec3 nB[block], vrelB[block], vdB[block], FB[block], tnB[block];
+    vec3 MB[Roll::active ? block : 1];
+    double deltaB[block];
+    typename Model::prelude preB[block];
     std::size_t nContacts = 0;
     // x_a - x_b (b's periodic image): one expression for both passes
     const auto separation = [&](const demPairSlot& s) -> vec3
@@ -89,10 +100,10 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
             nc += inContact;
         }
         nContacts += nc;
+        // geometry and the relative velocities of the contact points
         for (std::size_t j = 0; j < nc; ++j)
         {
-            const std::size_t k = touching[j];
-            demPairSlot& s = slots[k];
+            const demPairSlot& s = slots[touching[j]];
             const std::uint32_t a = s.a, b = s.b;
             const vec3 d = separation(s);   // as in the filter: the same bits
             const double R = r[a] + r[b];
@@ -100,15 +111,29 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
             const double dist = std::sqrt(d2);
             const vec3 n = dist > 0 ? vec3(d/dist) : vec3::UnitX();
             const double delta = R - dist;
-            const vec3 vrel = v[a] - v[b] - (r[a]*w[a] + r[b]*w[b]).cross(n);
-            const vec3 vd = ve[a] - ve[b] - (r[a]*we[a] + r[b]*we[b]).cross(n);
+            nB[j] = n;
+            deltaB[j] = delta;
+            const pairConstants& q = pc[touching[j]];
+            preB[j] = Model::prepare(delta, q.mEff, q.rEff);
+            vrelB[j] = v[a] - v[b] - (r[a]*w[a] + r[b]*w[b]).cross(n);
+            vdB[j] = ve[a] - ve[b] - (r[a]*we[a] + r[b]*we[b]).cross(n);
+        }
+        // the law, the rolling torque, the springs and the records
+        for (std::size_t j = 0; j < nc; ++j)
+        {
+            const std::size_t k = touching[j];
+            demPairSlot& s = slots[k];
+            const std::uint32_t a = s.a, b = s.b;
+            const vec3& n = nB[j];
+            const double delta = deltaB[j];
             const pairParams& pp = table[std::size_t(sp[a])*nS + std::size_t(sp[b])];
-            const double mEff = pc[k].mEff;
             const double rEff = pc[k].rEff;
             vec3 h = s.hasHist ? hist[k] : vec3::Zero();
-            const contactForce c = Model::evaluate(pp, delta, n, vrel, vd, mEff, rEff, dtHist, h);
-            const vec3& F = c.F;
+            const contactForce c
+                = Model::evaluate(pp, preB[j], delta, n, vrelB[j], vdB[j], dtHist, h);
             hist[k] = h;
+            FB[j] = c.F;
+            tnB[j] = n.cross(c.Ft);
             vec3 M = vec3::Zero();
             if (Roll::active)
             {
@@ -124,6 +149,7 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
                 if (Roll::hasHistory && s.hasHist) rh = rollHist[k];
                 M = Roll::torque(pp, n, wr, wrd, std::max(c.Fn, 0.0), c.kn, rEff, I, dtHist, rh);
                 if (Roll::hasHistory) rollHist[k] = rh;
+                MB[j] = M;
             }
             s.hasHist = 1;
             if (recordContacts_ && !ghost[a] && (!ghost[b] || P.id[a] < P.id[b])
@@ -141,17 +167,21 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
                 rec.slip = c.slip;
                 records_.push_back(rec);
             }
-            // scatter in list order: with the ordered list (deterministicSum)
-            // each particle receives its contacts in increasing partner id
-            const vec3 tn = n.cross(c.Ft);
-            f[a] += F;
-            f[b] -= F;
-            t[a] -= r[a]*tn;
-            t[b] -= r[b]*tn;
+        }
+        // scatter in list order: with the ordered list (deterministicSum)
+        // each particle receives its contacts in increasing partner id
+        for (std::size_t j = 0; j < nc; ++j)
+        {
+            const demPairSlot& s = slots[touching[j]];
+            const std::uint32_t a = s.a, b = s.b;
+            f[a] += FB[j];
+            f[b] -= FB[j];
+            t[a] -= r[a]*tnB[j];
+            t[b] -= r[b]*tnB[j];
             if (Roll::active)
             {
-                t[a] += M;
-                t[b] -= M;
+                t[a] += MB[j];
+                t[b] -= MB[j];
             }
         }
     }

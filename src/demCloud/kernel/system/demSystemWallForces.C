@@ -11,6 +11,7 @@ Description
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 namespace
@@ -65,6 +66,25 @@ inline void wallContact
 }
 } // namespace
 
+void Foam::dem::demSystem::wallPassed
+(
+    std::uint32_t i, int kind, std::uint32_t w, double dist
+) const
+{
+    const demParticles& P = particles_;
+    std::ostringstream os;
+    os  << "the centre of particle " << P.id[i] << " (origProc " << origProcOf(P.id[i])
+        << ", origId " << origIdOf(P.id[i]) << ") at (" << P.x[i].transpose()
+        << ") reached " << (kind == 1 ? "plane" : "cylinder") << " wall " << w
+        << " in DEM step " << step_ << " at t = " << toString(time_) << ": overlap "
+        << toString(P.radius[i] - dist) << " m, not below its radius "
+        << toString(P.radius[i]) << " m, at " << toString(P.v[i].norm())
+        << " m/s. The contact is too soft for that impact (allowed: overlap < radius; "
+        << "raise the wall's and the species' kn or E) or the time step too large; "
+        << "further on the wall would let the particle through";
+    throw numericalError(os.str(), P.id[i], step_);
+}
+
 template<class Model, class Roll>
 void Foam::dem::demSystem::wallLoop(double dtHist)
 {
@@ -92,6 +112,12 @@ void Foam::dem::demSystem::wallLoop(double dtHist)
                 s.hist.setZero();
                 if (Roll::hasHistory) s.roll.setZero();
                 continue;
+            }
+            if (dist <= 0)
+            {
+                // the centre on or behind the wall: a little further and the
+                // particle leaves the candidates, then the domain, unseen
+                wallPassed(s.p, kind, s.w, dist);
             }
             wallContact<Model, Roll>(P, vEnd_, wEnd_, s.p, dist, n, W.motion,
                 table_.wallPair(W.material, P.species[s.p]), dtHist, s.hist, s.roll,
