@@ -31,8 +31,12 @@ set_tests_properties(demParticleFoam.redecomposedRestartContinues.np4
 # Migration stress (issue 15): a particle gas crossing the processor patches back and forth,
 # closed and z-periodic boxes, 2 and 4 processors (the edge where four meet): a minimum
 # migration count, the id set at every write, bitwise equal to serial. The long label:
-# 1e6 migrations and more (e = 1, mu = 0: the gas keeps its speed; 12 s at 5 m/s, about
-# 110,000 migrations per simulated second: a few hours on 2 cores)
+# 1e6 migrations and more (e = 1, mu = 0: the gas keeps its speed) on 2 processors, the
+# ranks this machine's cores carry (4 ranks on 2 cores ran 25 times slower than 2: the
+# corners and edges are the default run's np4 variants): 22 s at up to 5 m/s per
+# component, 54,000 migrations per simulated second (measured over 0.3 s: 16,174), about
+# 40 min on 2 cores. Not faster: at 10 m/s the soft contacts (kn = 5e4 N/m) let a
+# particle's centre reach a wall after 6 s, which the kernel now stops with an error
 foreach(variant "2;closed" "2;periodic" "4;closed" "4;periodic")
     list(GET variant 0 np)
     list(GET variant 1 box)
@@ -41,9 +45,9 @@ foreach(variant "2;closed" "2;periodic" "4;closed" "4;periodic")
     set_tests_properties(demProcessorExchange.migrationStress.${box}.np${np}
         PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
 endforeach()
-add_test(NAME demProcessorExchange.migrationStressMillion.periodic.np4
-    COMMAND bash "${dir}/parallel/migrationStress.sh" 4 periodic 12 5 500)
-set_tests_properties(demProcessorExchange.migrationStressMillion.periodic.np4
+add_test(NAME demProcessorExchange.migrationStressMillion.periodic.np2
+    COMMAND bash "${dir}/parallel/migrationStress.sh" 2 periodic 22 5 500)
+set_tests_properties(demProcessorExchange.migrationStressMillion.periodic.np2
     PROPERTIES LABELS long PROCESSORS 2 TIMEOUT 14400
     ENVIRONMENT "MIN_MIGRATIONS=1000000;MIGRATION_MU=0;MIGRATION_SKIN=0.002")
 # Soak (issue 15): 1e7 DEM steps of an elastic gas of 300 particles on 2 processors, the

@@ -106,8 +106,12 @@ for t in times:
         changed += sum(1 for i, p in owner.items() if owner_prev.get(i) != p)
     owner_prev = owner
 print(f"{len(times)} writes; processor changes between writes: {changed}; migrations in the log: {logged}")
-if changed < need // 4:
-    fail(f"only {changed} processor changes between writes (need {need // 4}): the particles do not cross")
+# a quarter of the log's requirement, but no more than a quarter of the particles per
+# write interval (over long intervals a particle is on either side by chance: a long run's
+# million migrations leave at most n changes per interval to see)
+need_changed = min(need // 4, (len(times) - 1) * n // 4)
+if changed < need_changed:
+    fail(f"only {changed} processor changes between writes (need {need_changed}): the particles do not cross")
 if logged < max(need, changed):
     fail(f"the log counts {logged} migrations, fewer than {max(need, changed)}")
 def cloud(case):
