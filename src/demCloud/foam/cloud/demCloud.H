@@ -196,7 +196,7 @@ public:
         //  state then carries the fluid's fields too (parallel runs)
         void exchangeFluidState()
         {
-            if (exchange_) exchange_->exchangeFluidState(true);
+            if (exchange_) exchange_->exchangeFluidState();
         }
         const std::vector<dem::speciesParams>& species() const { return species_; }
         dem::demSystem& system() { return *system_; }

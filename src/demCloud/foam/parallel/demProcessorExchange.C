@@ -416,20 +416,17 @@ void Foam::demProcessorExchange::postState
         b.resize(head + per*send[n].size());
         double* d = b.data();
         if (flag) *d++ = *flag;
+        const auto put = [&d](const dem::vec3& v)
+        {
+            d[0] = v[0]; d[1] = v[1]; d[2] = v[2];
+            d += 3;
+        };
         for (const label i : send[n])
         {
-            for (const dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i]})
-            {
-                d[0] = (*v)[0]; d[1] = (*v)[1]; d[2] = (*v)[2];
-                d += 3;
-            }
+            put(P.x[i]); put(P.v[i]); put(P.omega[i]); put(P.f[i]); put(P.torque[i]);
             if (fluidState_)
             {
-                for (const dem::vec3* v : {&P.uFluid[i], &P.omegaFluid[i]})
-                {
-                    d[0] = (*v)[0]; d[1] = (*v)[1]; d[2] = (*v)[2];
-                    d += 3;
-                }
+                put(P.uFluid[i]); put(P.omegaFluid[i]);
                 *d++ = P.dragCoeff[i];
                 *d++ = P.rotDragCoeff[i];
             }
@@ -464,29 +461,24 @@ void Foam::demProcessorExchange::unpackState
     {
         if (recv[n].empty()) continue;
         const double* d = in[n].data() + offset;
+        const auto get = [&d](dem::vec3& v)
+        {
+            v[0] = d[0]; v[1] = d[1]; v[2] = d[2];
+            d += 3;
+        };
         for (const label i : recv[n])
         {
-            if (i >= 0)
-            {
-                for (dem::vec3* v : {&P.x[i], &P.v[i], &P.omega[i], &P.f[i], &P.torque[i]})
-                {
-                    (*v)[0] = d[0]; (*v)[1] = d[1]; (*v)[2] = d[2];
-                    d += 3;
-                }
-                if (fluidState_)
-                {
-                    for (dem::vec3* v : {&P.uFluid[i], &P.omegaFluid[i]})
-                    {
-                        (*v)[0] = d[0]; (*v)[1] = d[1]; (*v)[2] = d[2];
-                        d += 3;
-                    }
-                    P.dragCoeff[i] = *d++;
-                    P.rotDragCoeff[i] = *d++;
-                }
-            }
-            else
+            if (i < 0)
             {
                 d += fluidState_ ? stateDoublesFluid : stateDoublesSolid;
+                continue;
+            }
+            get(P.x[i]); get(P.v[i]); get(P.omega[i]); get(P.f[i]); get(P.torque[i]);
+            if (fluidState_)
+            {
+                get(P.uFluid[i]); get(P.omegaFluid[i]);
+                P.dragCoeff[i] = *d++;
+                P.rotDragCoeff[i] = *d++;
             }
         }
     }

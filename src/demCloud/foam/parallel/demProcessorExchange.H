@@ -224,10 +224,9 @@ public:
 
         scalar haloWidth() const { return haloWidth_; }
 
-        //- Send the fluid's fields with each step's ghost state (the fluid
-        //  coupling asks for it; every processor the same)
-        void exchangeFluidState(bool on) { fluidState_ = on; }
-        bool fluidState() const { return fluidState_; }
+        //- Send the fluid's fields with each step's ghost state from now on
+        //  (the fluid coupling asks for it; every processor the same)
+        void exchangeFluidState() { fluidState_ = true; }
         const labelList& neighbours() const { return neighbours_; }
         //- Particles that changed processor since this run started, all processors
         //  together (the same on every processor: from the rebuild's reduction)
