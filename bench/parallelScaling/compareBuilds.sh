@@ -48,7 +48,9 @@ run() {     # platform nprocs -> seconds
     if [ "$2" = 1 ]; then
         LD_LIBRARY_PATH="$1/lib:$LD_LIBRARY_PATH" "${rt[@]}" "$1/bin/$solver" > log.compare 2>&1
     else
-        "${rt[@]}" mpirun -np "$2" -x LD_LIBRARY_PATH="$1/lib:$LD_LIBRARY_PATH" \
+        # as the tutorials (demMpirunFlags): with a core per rank a waiting rank polls
+        "${rt[@]}" mpirun -np "$2" --mca mpi_yield_when_idle 0 \
+            -x LD_LIBRARY_PATH="$1/lib:$LD_LIBRARY_PATH" \
             "$1/bin/$solver" -parallel > log.compare 2>&1
     fi
     t1=$(date +%s.%N)

@@ -226,8 +226,7 @@ def run_scene(case, solver, split, start, ranks, repeat):
                                     os.path.join(case, "processor%d" % k))
             clean_later_times(case, start)
             cmd = [solver] if np_ == 1 else (
-                ["mpirun", "-np", str(np_)] + (["--oversubscribe"] if np_ > cores else [])
-                + [solver, "-parallel"])
+                ["mpirun", "-np", str(np_)] + mpirun_flags(np_, cores) + [solver, "-parallel"])
             log = "log.run.%d.%d" % (np_, rep)
             times[np_].append(sh(cmd, case, log, timed=True))
             info[np_] = parse_log(os.path.join(case, log))
@@ -235,6 +234,12 @@ def run_scene(case, solver, split, start, ranks, repeat):
                 dem[np_].append(info[np_]["dem"])
             print("    run %d, %d rank(s): %.1f s" % (rep + 1, np_, times[np_][-1]), flush=True)
     return times, dem, info
+
+
+def mpirun_flags(np_, cores):
+    """As the tutorials (etc/scripts/demDecomposition.sh, demMpirunFlags): more ranks than
+    cores yield their core while they wait (etc/bashrc's default); with a core each they poll."""
+    return ["--oversubscribe"] if np_ > cores else ["--mca", "mpi_yield_when_idle", "0"]
 
 
 def liggghts_scaling(work, n, repeat):
@@ -252,7 +257,9 @@ def liggghts_scaling(work, n, repeat):
     times = {1: [], 2: []}
     for rep in range(repeat):
         for np_ in (1, 2):
-            cmd = ["liggghts", "-in", inp] if np_ == 1 else ["mpirun", "-np", "2", "liggghts", "-in", inp]
+            cmd = ["liggghts", "-in", inp] if np_ == 1 else (
+                ["mpirun", "-np", "2"] + mpirun_flags(2, os.cpu_count() or 1)
+                + ["liggghts", "-in", inp])
             times[np_].append(sh(cmd, d, "log.%d.%d" % (np_, rep), timed=True))
     return times
 

@@ -9,7 +9,11 @@
 #                           the same with one core left to a process that runs beside the
 #                           solver (the graphic process): cores - 1, at least 1, at most MAX
 #   demMpirunFlags NP       "--oversubscribe" when NP exceeds the cores (an explicit
-#                           request, e.g. the 4 sub-blocks on 2 cores), else nothing
+#                           request, e.g. the 4 sub-blocks on 2 cores: a waiting rank
+#                           yields its core, etc/bashrc's default); else
+#                           "--mca mpi_yield_when_idle 0": with a core per rank a waiting
+#                           rank polls for its neighbour's message instead of yielding
+#                           (docs/performance.md, "Waiting ranks that poll")
 #   demWriteSimpleDecomposition NX NY NZ
 #                           system/decomposeParDict: method simple, n (NX NY NZ)
 #                           (e.g. axial slabs of a drum: 1 1 N)
@@ -35,7 +39,11 @@ demDefaultProcsBeside()
 
 demMpirunFlags()
 {
-    [ "$1" -gt "$(demCores)" ] && echo "--oversubscribe" || true
+    if [ "$1" -gt "$(demCores)" ]; then
+        echo "--oversubscribe"
+    else
+        echo "--mca mpi_yield_when_idle 0"
+    fi
 }
 
 demWriteSimpleDecomposition()

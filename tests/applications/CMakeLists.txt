@@ -27,3 +27,6 @@ foreach(variant "H-N3A3;blocks" "I-N3A3;slabs")
     set_tests_properties(demParticleFoam.rotatingDrum.${drum}.${how}.np4
         PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 900)
 endforeach()
+# etc/scripts/demDecomposition.sh: the tutorials' default rank counts and mpirun flags
+# (oversubscribed ranks yield their core, ranks with a core each poll)
+dem_add_script_test(tutorials.demDecomposition "${CMAKE_CURRENT_SOURCE_DIR}/tutorials/demDecomposition.sh" LABELS case)
