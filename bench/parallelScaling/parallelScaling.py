@@ -15,8 +15,8 @@ whole axis), the pipe split by the vertical plane through its axis (simple 2 1 1
 periodic axis cannot be cut).
 
 The runs are interleaved (serial, 2 ranks, [4 ranks,] serial, ...) and the fastest of
---repeat runs of each is kept, with the spread (slowest/fastest - 1), because single runs
-on a shared machine vary by 20-35 %. Printed per scene and rank count: wall seconds of the
+--repeat runs of each is kept, with the spread (slowest/fastest - 1) and the speed-up of the
+medians, because single runs on a shared machine vary by 20-35 %. Printed per scene and rank count: wall seconds of the
 solver process, speed-up against serial, parallel efficiency, the exchange share of the DEM
 time (busiest .. idlest rank) and the particle imbalance (max/mean over ranks).
 
@@ -34,6 +34,7 @@ import argparse
 import os
 import re
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -293,6 +294,7 @@ def main():
             case, solver, split = prepare_drum(work, name, spec)
         times, dem, info = run_scene(case, solver, split, spec["settle"], ranks, a.repeat)
         base = min(times[1])
+        mbase = statistics.median(times[1])
         dbase = min(dem[1]) if dem[1] else None
         for np_ in ranks:
             best = min(times[np_])
@@ -300,6 +302,7 @@ def main():
             i = info[np_]
             dbest = min(dem[np_]) if dem[np_] else None
             rows.append((name, i["particles"], np_, best, spread, base/best, base/best/np_,
+                         mbase/statistics.median(times[np_]),
                          "%.2f (%.2f)" % (dbest, dbase/dbest) if dbest and dbase else "-",
                          "%s %%" % i["share"] if i["share"] else "-", i["imbalance"] or "-"))
         if name in ("drum20k", "drum200k") and not a.no_liggghts:
@@ -309,15 +312,16 @@ def main():
                 for np_ in (1, 2):
                     best = min(lt[np_])
                     rows.append(("LIGGGHTS drum %d" % SCENES[name]["n"], SCENES[name]["n"], np_, best,
-                                 max(lt[np_])/best - 1, b/best, b/best/np_, "-", "-", "-"))
+                                 max(lt[np_])/best - 1, b/best, b/best/np_,
+                                 statistics.median(lt[1])/statistics.median(lt[np_]), "-", "-", "-"))
     print()
     print("| scene | particles | ranks | wall s of the solver (fastest of %d) | spread | speed-up "
-          "| efficiency | DEM wall s per simulated s (speed-up) "
+          "| efficiency | speed-up of the medians | DEM wall s per simulated s (speed-up) "
           "| exchange share of DEM time (largest over ranks) | imbalance max/mean |" % a.repeat)
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print("| %s | %s | %d | %.1f | %.0f %% | %.2f | %.2f | %s | %s | %s |"
-              % (r[0], r[1], r[2], r[3], 100*r[4], r[5], r[6], r[7], r[8], r[9]))
+        print("| %s | %s | %d | %.1f | %.0f %% | %.2f | %.2f | %.2f | %s | %s | %s |"
+              % (r[0], r[1], r[2], r[3], 100*r[4], r[5], r[6], r[7], r[8], r[9], r[10]))
     print()
     print("Machine: %d cores (%s)%s; windows: %s" % (cores, cpu_name(),
           ", timed runs SCHED_FIFO (--realtime)" if REALTIME else "", ", ".join(
