@@ -1,27 +1,34 @@
 #!/usr/bin/env bash
 # Particle-steps per second of two builds of demThroughput (e.g. before and after a change),
-# interleaved A B A B ... on the same machine; the fastest of R runs of each, with the spread.
+# interleaved A B A B ... on the same machine; the fastest and the median of R runs of each,
+# with the spread, and in how many rounds the new build was faster. Each build runs its own
+# driver, so builds whose classes differ in layout can be compared.
 #
-# Usage: bench/demThroughput/compareBuilds.sh OLD_PLATFORM_DIR NEW_PLATFORM_DIR [R] [N:STEPS ...]
+# Usage: bench/demThroughput/compareBuilds.sh OLD_PLATFORM_DIR NEW_PLATFORM_DIR [R] [N:STEPS[:WARMUP] ...]
 #   *_PLATFORM_DIR: a platforms/linux64GccDPInt32Opt folder (bin/demThroughput, lib/libdemKernel.so)
-#   default sizes: 300:20000 20000:1000
+#   default sizes: 300:20000 20000:1000 (warm-up steps = timed steps unless given)
 set -euo pipefail
 . "$(cd "$(dirname "$0")/../.." && pwd)/etc/bashrc"
 [ $# -ge 2 ] || { sed -n 2,7p "$0"; exit 2; }
 old=$1; new=$2; R=${3:-3}; shift 2; [ $# -gt 0 ] && shift
 sizes=("$@"); [ ${#sizes[@]} -gt 0 ] || sizes=(300:20000 20000:1000)
-psps() {   # dir n steps -> particle-steps/s
+psps() {   # dir n steps warmup -> particle-steps/s
     LD_LIBRARY_PATH="$1/lib:${LD_LIBRARY_PATH:-}" "$1/bin/demThroughput" -n "$2" -steps "$3" \
-        -warmup "$3" 2>/dev/null | sed -n 's/.* psps=\([0-9.e+]*\) .*/\1/p'
+        -warmup "$4" 2>/dev/null | sed -n 's/.* psps=\([0-9.e+]*\) .*/\1/p'
 }
 for s in "${sizes[@]}"; do
-    n=${s%%:*}; steps=${s##*:}
+    IFS=: read -r n steps warmup <<<"$s"
+    warmup=${warmup:-$steps}
     a=(); b=()
-    for ((k = 0; k < R; ++k)); do a+=("$(psps "$old" "$n" "$steps")"); b+=("$(psps "$new" "$n" "$steps")"); done
+    for ((k = 0; k < R; ++k)); do
+        a+=("$(psps "$old" "$n" "$steps" "$warmup")"); b+=("$(psps "$new" "$n" "$steps" "$warmup")")
+    done
     python3 - "$n" "${a[*]}" "${b[*]}" <<'PY'
-import sys
+import sys, statistics as st
 n, a, b = sys.argv[1], [float(x) for x in sys.argv[2].split()], [float(x) for x in sys.argv[3].split()]
-print(f"N {n}: old {max(a):.3e} (spread {min(a)/max(a):.2f}-1), new {max(b):.3e} "
-      f"(spread {min(b)/max(b):.2f}-1) particle-steps/s; new/old {max(b)/max(a):.3f}")
+print(f"N {n}: old {max(a):.3e} (spread {min(a)/max(a):.2f}-1, median {st.median(a):.3e}), "
+      f"new {max(b):.3e} (spread {min(b)/max(b):.2f}-1, median {st.median(b):.3e}) particle-steps/s; "
+      f"new/old {max(b)/max(a):.3f} (medians {st.median(b)/st.median(a):.3f}); "
+      f"new faster in {sum(y > x for x, y in zip(a, b))} of {len(a)} rounds")
 PY
 done
