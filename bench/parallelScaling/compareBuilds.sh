@@ -29,20 +29,9 @@ solver=$(foamDictionary -entry application -value system/controlDict)
 [ -d np2.processor0 ] && [ -d np2.processor1 ] || { echo "no np2.processor* in $case" >&2; exit 1; }
 start=$(foamDictionary -entry startTime -value system/controlDict)
 rt=(); [ "$(id -u)" = 0 ] && rt=(chrt -f 50)
-clean() {   # the window's later times, and the 2-rank decomposition from its copy
-    for d in . processor0 processor1; do
-        [ -d "$d" ] || continue
-        for t in "$d"/[0-9]*; do
-            [[ -d "$t" && ${t##*/} =~ ^[0-9.e+-]+$ ]] || continue
-            python3 -c "import sys; sys.exit(0 if float('${t##*/}') > $start + 1e-9 else 1)" \
-                && rm -rf "$t"
-        done
-    done
-    rm -rf processor0 processor1
-    cp -a np2.processor0 processor0; cp -a np2.processor1 processor1
-}
+. "$root/bench/parallelScaling/preparedCase.sh"   # restorePreparedCase
 run() {     # platform nprocs -> seconds
-    clean
+    restorePreparedCase "$start"
     local t0 t1
     t0=$(date +%s.%N)
     if [ "$2" = 1 ]; then
