@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Particle-steps per second of two builds of demThroughput (e.g. before and after a change),
-# interleaved A B A B ... on the same machine; the fastest and the median of R runs of each,
+# interleaved A B B A A B ... on the same machine; the fastest and the median of R runs of each,
 # with the spread, and in how many rounds the new build was faster. Each build runs its own
 # driver, so builds whose classes differ in layout can be compared.
 #
@@ -21,7 +21,13 @@ for s in "${sizes[@]}"; do
     warmup=${warmup:-$steps}
     a=(); b=()
     for ((k = 0; k < R; ++k)); do
-        a+=("$(psps "$old" "$n" "$steps" "$warmup")"); b+=("$(psps "$new" "$n" "$steps" "$warmup")")
+        # the order alternates (old new, new old, ...): the second run of a pair is often
+        # the faster one (measured: 8 of 8 rounds at 300 particles for identical code)
+        if ((k % 2 == 0)); then
+            a+=("$(psps "$old" "$n" "$steps" "$warmup")"); b+=("$(psps "$new" "$n" "$steps" "$warmup")")
+        else
+            b+=("$(psps "$new" "$n" "$steps" "$warmup")"); a+=("$(psps "$old" "$n" "$steps" "$warmup")")
+        fi
     done
     python3 - "$n" "${a[*]}" "${b[*]}" <<'PY'
 import sys, statistics as st

@@ -95,6 +95,11 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
             const vec3 d = separation(s);
             const double R = r[a] + r[b];
             const bool inContact = std::isless(d.squaredNorm(), R*R);
+            // the contact passes read these slot-indexed arrays at the
+            // touching slots only, a sparse walk the hardware does not
+            // prefetch: start the loads now (no effect on the arithmetic)
+            __builtin_prefetch(pc + k);
+            __builtin_prefetch(hist + k);
             s.hasHist &= std::uint8_t(inContact);
             touching[nc] = std::uint32_t(k);
             nc += inContact;
@@ -117,6 +122,9 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
             preB[j] = Model::prepare(delta, q.mEff, q.rEff);
             vrelB[j] = v[a] - v[b] - (r[a]*w[a] + r[b]*w[b]).cross(n);
             vdB[j] = ve[a] - ve[b] - (r[a]*we[a] + r[b]*we[b]).cross(n);
+            // the partner's sums, written by the scatter pass below
+            __builtin_prefetch(f + b, 1);
+            __builtin_prefetch(t + b, 1);
         }
         // the law, the rolling torque, the springs and the records
         for (std::size_t j = 0; j < nc; ++j)
