@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Two builds of the solvers (e.g. before and after a change) on one of parallelScaling.py's
-# scenes, serially and on 2 ranks, interleaved (old 1, new 1, old 2, new 2, ...); the fastest
+# scenes, serially and on 2 ranks, interleaved (old 1, new 1, old 2, new 2, then new first in the
+# next round, ...); the fastest
 # of R rounds of each, wall seconds of the solver process including its start (and, per run,
 # the solver's DEM wall seconds per simulated second, printed by each round's line).
 #
@@ -47,8 +48,11 @@ run() {     # platform nprocs -> seconds
 }
 declare -A T
 for ((k = 0; k < R; ++k)); do
+    # old first in odd rounds, new first in even ones: the second of two runs is often the
+    # faster (bench/demThroughput/compareBuilds.sh)
+    order="old new"; ((k % 2 == 1)) && order="new old"
     for np in 1 2; do
-        for b in old new; do
+        for b in $order; do
             dir=$old; [ $b = new ] && dir=$new
             s=$(run "$dir" $np)
             T[$b$np]="${T[$b$np]:-} $s"

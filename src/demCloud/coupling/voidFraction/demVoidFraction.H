@@ -46,6 +46,7 @@ SourceFiles
 #include "demParticles.H"
 #include "demNeighbourSearch.H"
 #include "demProcessorExchange.H"
+#include "demCellBins.H"
 
 namespace Foam
 {
@@ -78,6 +79,11 @@ private:
     //  (a particle moves less than a cell per fluid step, and a tree search
     //  costs many point-in-cell tests)
     std::unordered_map<dem::particleId, std::array<label, nSamples>> lastCells_;
+
+    //- The bins no cell reaches: points there are outside this processor's
+    //  cells without a tree search (a ghost's samples beyond the processor
+    //  boundary)
+    demCellBins bins_;
 
     //- Work lists of the gaussian search
     DynamicList<label> front_;
