@@ -27,7 +27,9 @@ rt=(); [ "$(id -u)" = 0 ] && rt=(chrt -f 50)
 out=$(mktemp)
 trap 'rm -f "$out"' EXIT
 for r in $(seq "$rounds"); do
-    for k in "${!libs[@]}"; do
+    # the order rotates from round to round: the later runs of a round are often the faster
+    for j in "${!libs[@]}"; do
+        k=$(( (j + r - 1) % ${#libs[@]} ))
         res=$(LD_LIBRARY_PATH="${libs[$k]}:${LD_LIBRARY_PATH:-}" "${rt[@]}" "$exe" -n "$n" \
             -steps "$steps" -warmup "$warmup" "${extra[@]}" 2>&1 | grep '^RESULT') \
             || { echo "demThroughput failed with ${libs[$k]}" >&2; exit 1; }

@@ -24,8 +24,11 @@ rt=(); [ "$(id -u)" = 0 ] && rt=(chrt -f 50)
 . "$root/bench/parallelScaling/preparedCase.sh"   # restorePreparedCase
 out=$(mktemp)
 trap 'rm -f "$out"' EXIT
+modes=(serial yielding polling)
 for ((k = 1; k <= R; ++k)); do
-    for mode in serial yielding polling; do
+    # the order rotates from round to round: the later runs of a round are often the faster
+    for j in 0 1 2; do
+        mode=${modes[$(( (j + k - 1) % 3 ))]}
         restorePreparedCase "$start"
         t0=$(date +%s.%N)
         case $mode in

@@ -48,7 +48,9 @@ SCENES = {
     "drum300": dict(d=None, n=None, settle=0.5, end=1.3),
     "drum20k": dict(d=1.5e-3, n=20000, settle=0.12, end=0.125, rotate=0.1),
     "drum200k": dict(d=0.7e-3, n=200000, settle=0.1, end=0.1005, rotate=0.08),
-    "pipe": dict(settle=0.4, end=0.45),
+    # 50 fluid steps, ending at a write time (writeInterval 0.1) so that the solver prints
+    # its DEM time, exchange share and balance; shorter, the start-up of mpirun weighs more
+    "pipe": dict(settle=0.4, end=0.5),
 }
 
 
