@@ -32,7 +32,7 @@ void Foam::demCellBins::build(const polyMesh& mesh)
     if (noCells_) return;
     boundBox all(pts, false);
     const scalar widen = 1e-6*mag(all.span());
-    all.inflate(1e-6);   // relative: the grid holds every widened cell box
+    all.inflate(2e-6);   // relative: the grid holds every widened cell box
     const vector span = all.span();
     // bins of about a quarter of the mean cell size, at most 2^21 in all
     const scalar meanCell = std::cbrt(mag(span.x()*span.y()*span.z())/nCells);
