@@ -227,12 +227,28 @@ TEST(demCloud, graphicsFramesEveryIntervalWithTheSolversCount)
         EXPECT_EQ(g.nSlice(), 0) << "no liquid in a DEM-only run";
         indices.insert(g.index);
     }
-    EXPECT_EQ(indices, (std::set<std::int64_t>{0, 1, 2, 3, 4, 5}));
     EXPECT_TRUE(isFile(spool + "/demGraphics.json"));
     std::ifstream end(spool + "/end.p0");
     std::stringstream text;
     text << end.rdbuf();
-    EXPECT_NE(text.str().find("\"submitted\": 6, \"written\": 6, \"coalesced\": 0"),
-              std::string::npos) << text.str();
-    EXPECT_NE(text.str().find("\"lastIndex\": 5"), std::string::npos) << text.str();
+    // the solver submits a frame at the start and every 200 steps; a frame
+    // the writer has not reached when the next arrives is replaced by it
+    // (the solver never waits), so on a loaded machine some are coalesced:
+    // every frame is written or coalesced, the last one always written
+    const auto count = [&](const std::string& key) -> long
+    {
+        const std::string t = text.str();
+        const std::size_t at = t.find("\"" + key + "\": ");
+        return at == std::string::npos ? -1 : std::stol(t.substr(at + key.size() + 4));
+    };
+    EXPECT_EQ(count("submitted"), 6) << text.str();
+    EXPECT_EQ(count("written") + count("coalesced"), 6) << text.str();
+    EXPECT_EQ(count("written"), long(indices.size())) << text.str();
+    EXPECT_EQ(count("failed"), 0) << text.str();
+    EXPECT_EQ(count("lastIndex"), 5) << text.str();
+    EXPECT_EQ(indices.count(5), 1u) << "the last frame is always written";
+    for (const std::int64_t k : indices)
+    {
+        EXPECT_TRUE(k >= 0 && k <= 5) << "frame index " << k;
+    }
 }
