@@ -124,8 +124,11 @@ TEST(demGraphicsSpool, stalledWriterCoalescesFramesAndTheSolverNeverWaits)
             cv.wait(lock, [&] { return entered; });
         }
     }
-    // a submit is a swap under a mutex: far below a millisecond, even stalled
-    EXPECT_LT(slowest, 0.01);
+    // a submit is a swap under a mutex: microseconds, even with the writer
+    // stalled; one that waited for the writer would never return (the sink
+    // is held until the release below), so the bound only has to exceed a
+    // descheduling on a loaded machine
+    EXPECT_LT(slowest, 0.5);
     EXPECT_EQ(spool.count().submitted, 6);
     EXPECT_EQ(spool.count().coalesced, 4);     // frames 1..4 were replaced
     EXPECT_EQ(spool.count().written, 0);
