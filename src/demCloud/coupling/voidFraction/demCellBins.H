@@ -52,7 +52,7 @@ public:
     //- An empty grid: every point may be in a cell (build first)
     demCellBins();
 
-    //- Mark the bins of the mesh's cells (again after the points moved)
+    //- Mark the bins of the mesh's cells (again after its points or cells changed)
     void build(const polyMesh& mesh);
 
     bool built() const { return nx_ > 0 || noCells_; }

@@ -163,7 +163,7 @@ void Foam::demVoidFraction::update
         }
         return bins_.mayContain(y) ? mesh_.findCell(y, polyMesh::CELL_TETS) : label(-1);
     };
-    if (!bins_.built() || mesh_.moving()) bins_.build(mesh_);
+    if (!bins_.built() || mesh_.changing()) bins_.build(mesh_);
     std::array<label, nSamples> none;
     none.fill(-1);
     for (std::size_t i = 0; i < N; ++i)
