@@ -22,7 +22,8 @@ for s in "${sizes[@]}"; do
     a=(); b=()
     for ((k = 0; k < R; ++k)); do
         # the order alternates (old new, new old, ...): the second run of a pair is often
-        # the faster one (measured: 8 of 8 rounds at 300 particles for identical code)
+        # the faster one (measured at 300 particles: whichever of two builds ran second won
+        # 6 of 6 rounds, and 8 of 8 with the two swapped)
         if ((k % 2 == 0)); then
             a+=("$(psps "$old" "$n" "$steps" "$warmup")"); b+=("$(psps "$new" "$n" "$steps" "$warmup")")
         else
