@@ -10,9 +10,10 @@ from the settled state and runs the same window):
             only with --scenes drum200k)
   pipe      the oscillating pipe (1,600 particles, two-way coupled, k-epsilon,
             tutorials/oscillatingPipe, half-resolution mesh), coupled window after settling
-Decompositions: drums in axial slabs (decomposePar simple 1 1 N: the bed lies along the
-whole axis), the pipe split by the vertical plane through its axis (simple 2 1 1; the
-periodic axis cannot be cut).
+Decompositions: axial slabs (decomposePar simple 1 1 N): the drums' bed lies along the
+whole axis; the pipe's cut runs across its periodic axis too (the slabs meet there through
+processorCyclic faces), as in its tutorial (--pipe-split vertical: the plane through the
+axis instead, simple N 1 1, for comparison).
 
 The runs are interleaved (serial, 2 ranks, [4 ranks,] serial, ...) and the fastest of
 --repeat runs of each is kept, with the spread (slowest/fastest - 1) and the speed-up of the
@@ -55,6 +56,7 @@ SCENES = {
 
 
 REALTIME = False
+PIPE_SPLIT = "axial"
 
 
 def sh(cmd, cwd, log, timed=False):
@@ -175,7 +177,7 @@ def prepare_pipe(work, spec):
     for t in os.listdir(case):
         if re.match(r"^[0-9.e-]+$", t) and float(t) > spec["settle"] + 1e-9:
             shutil.rmtree(os.path.join(case, t))
-    return case, "demPimpleFoam", (2, 1)
+    return case, "demPimpleFoam", (1, 1) if PIPE_SPLIT == "axial" else (2, 1)
 
 
 def clean_later_times(case, start):
@@ -275,9 +277,13 @@ def main():
     ap.add_argument("--no-liggghts", action="store_true")
     ap.add_argument("--keep", default=None, help="work folder to keep (default: a temporary one)")
     ap.add_argument("--realtime", action="store_true", help="SCHED_FIFO timed runs (root)")
+    ap.add_argument("--pipe-split", choices=["axial", "vertical"], default="axial",
+                    help="the pipe's decomposition: slabs along the axis (the tutorial's) or "
+                         "the vertical plane through it")
     a = ap.parse_args()
-    global REALTIME
+    global REALTIME, PIPE_SPLIT
     REALTIME = a.realtime
+    PIPE_SPLIT = a.pipe_split
     if os.geteuid() == 0:
         # Open MPI refuses root without these
         os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
@@ -327,7 +333,10 @@ def main():
     print()
     print("Machine: %d cores (%s)%s; windows: %s" % (cores, cpu_name(),
           ", timed runs SCHED_FIFO (--realtime)" if REALTIME else "", ", ".join(
-        "%s %g..%g s" % (s, SCENES[s]["settle"], SCENES[s]["end"]) for s in a.scenes)))
+        "%s %g..%g s" % (s, SCENES[s]["settle"], SCENES[s]["end"]) for s in a.scenes))
+          + ("; pipe cut %s" % ("in axial slabs" if PIPE_SPLIT == "axial" else
+                                "by the vertical plane through its axis")
+             if "pipe" in a.scenes else ""))
     if not a.keep:
         shutil.rmtree(work, ignore_errors=True)
 

@@ -10,6 +10,10 @@ set_tests_properties(demPimpleFoam.planeChannel.uniformAlphac PROPERTIES LABELS 
 # tutorials/oscillatingPipe, shortened: particles through the cyclic ends, liquid-fraction
 # volume, drive reversal; serial and on the 4 bfcMesh sub-blocks
 dem_add_script_test(demPimpleFoam.oscillatingPipe.serial "${dir}/oscillatingPipe.sh" LABELS case TIMEOUT 300)
+# 2: axial slabs, cut across the cyclic ends (the tutorial's 2-rank decomposition), and
+# against a serial run to round-off over the first 10 fluid steps
+add_test(NAME demPimpleFoam.oscillatingPipe.np2 COMMAND bash "${dir}/oscillatingPipe.sh" 2)
+set_tests_properties(demPimpleFoam.oscillatingPipe.np2 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 300)
 add_test(NAME demPimpleFoam.oscillatingPipe.np4 COMMAND bash "${dir}/oscillatingPipe.sh" 4)
 set_tests_properties(demPimpleFoam.oscillatingPipe.np4 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 300)
 # bin/foamRun: serial, -case, mpirun -np 2 foamRun -parallel, 'solver' over 'application',

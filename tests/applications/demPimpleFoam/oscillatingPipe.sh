@@ -10,13 +10,15 @@
 #   - the drive reversed at the first step at which the centre velocity reached 1.5 m/s;
 #     the centre accelerates at about +G before and -G after (the core of the flow).
 #   oscillatingPipe.sh [nProcs]     (default 1; 4: decomposePar by the 4 bfcMesh sub-blocks,
-#                                    mpirun -np 4, reconstructPar)
+#                                    mpirun -np 4, reconstructPar; 2: two slabs along the
+#                                    axis, the second cut across the cyclic ends, as the
+#                                    tutorial decomposes for 2 ranks)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 . "$here/../../../etc/bashrc"
 np=${1:-1}
-# the decomposition is bfcMesh's: one sub-block per processor
-[ "$np" = 1 ] || [ "$np" = 4 ] || { echo "FAIL: nProcs must be 1 or 4 (the 4 bfcMesh sub-blocks), not $np"; exit 1; }
+# 4: the decomposition is bfcMesh's, one sub-block per processor; 2: axial slabs
+case $np in 1|2|4) ;; *) echo "FAIL: nProcs must be 1, 2 (axial slabs) or 4 (the 4 bfcMesh sub-blocks), not $np"; exit 1 ;; esac
 work=$(mktemp -d "${TMPDIR:-/tmp}/demTest-oscillatingPipe-XXXXXX")
 trap '[ -n "${DEM_KEEP_TEST_CASES:-}" ] || rm -rf "$work"' EXIT
 tut="$DEM_PROJECT_DIR/tutorials/oscillatingPipe"
@@ -46,8 +48,38 @@ cp "$c"/0.orig/* "$c/0/"
 # 0.06 s in steps of 1 ms; the drive at 5 m/s2 reaches 1.5 m/s from 1.4 within ~0.02 s
 echo "endTime 0.06; writeInterval 0.01; deltaT 1e-3;" > "$c/system/endTime"
 echo "gradient 5;" > "$c/constant/driveGradient"
+if [ "$np" = 2 ]; then
+    # against a serial run over the first 0.01 s (10 fluid steps, 4,000 DEM steps, particles
+    # wrapped through the ends and migrating across the cyclic cut): the linear solvers
+    # converged to 1e-13 without a relative tolerance, so that the two runs differ by the
+    # parallel sums' round-off only (later the contacts amplify it)
+    "$DEM_PYTHON" - "$c/system/fvSolution" <<'PY'
+import re, sys
+p = sys.argv[1]
+s = open(p).read()
+s, n1 = re.subn(r"solver +GAMG;\s*smoother +DIC;\s*tolerance +1e-7;\s*relTol +0.01;",
+                "solver PCG; preconditioner DIC; tolerance 1e-13; relTol 0;", s)
+s, n2 = re.subn(r"solver +smoothSolver;\s*smoother +symGaussSeidel;\s*tolerance +1e-8;",
+                "solver PBiCGStab; preconditioner DILU; tolerance 1e-13;", s)
+if (n1, n2) != (1, 1):
+    sys.exit("FAIL: the tutorial's linear solvers were not found in fvSolution")
+open(p, "w").write(s)
+PY
+    cp -r "$c" "$work/serial"
+    echo "endTime 0.01; writeInterval 0.01; deltaT 1e-3;" > "$work/serial/system/endTime"
+    ( cd "$work/serial" && demPimpleFoam > log.demPimpleFoam 2>&1 ) \
+        || { echo "FAIL: serial demPimpleFoam"; tail -20 "$work/serial/log.demPimpleFoam"; exit 1; }
+fi
 if [ "$np" -gt 1 ]; then
+    if [ "$np" = 2 ]; then
+        . "$DEM_PROJECT_DIR/etc/scripts/demDecomposition.sh"
+        ( cd "$c" && demWriteSimpleDecomposition 1 1 2 )
+    fi
     run decomposePar
+    if [ "$np" = 2 ]; then
+        grep -q "processorCyclic" "$c/processor0/constant/polyMesh/boundary" \
+            || { echo "FAIL: the axial slabs do not meet across the cyclic ends"; exit 1; }
+    fi
     ( cd "$c" && mpirun -np "$np" --oversubscribe demPimpleFoam -parallel > log.demPimpleFoam 2>&1 ) \
         || { echo "FAIL: mpirun -np $np demPimpleFoam"; tail -20 "$c/log.demPimpleFoam"; exit 1; }
     run reconstructPar
@@ -56,12 +88,12 @@ else
 fi
 run postProcess -func writeCellVolumes -time 0:
 
-"$DEM_PYTHON" - "$c" <<'PY'
+"$DEM_PYTHON" - "$c" "$work/serial" <<'PY'
 import glob, os, sys
 sys.path.insert(0, os.path.join(os.environ["DEM_PROJECT_DIR"], "tests", "tools"))
 import numpy as np
 from foamFieldIO import read_cloud_field, read_internal_field
-case = sys.argv[1]
+case, serial = sys.argv[1], sys.argv[2]
 L, rho = 0.09, 2000.0
 G, dt, us = 5.0, 1e-3, 1.5
 ok = True
@@ -107,6 +139,23 @@ for t in times:
         check(err < 1e-9, f"t = {t}: sum (1 - alphac) V = {solid:.9e} m3, particles "
               f"{vol.sum():.9e} m3 (relative {err:.1e}, tolerance 1e-9)")
 check(wrapped > 10, f"{wrapped} crossings of the cyclic end z = L -> 0 between written times")
+if os.path.isdir(f"{serial}/0.01"):
+    def cloud(d):
+        cl = f"{d}/lagrangian/demCloud"
+        ids = read_cloud_field(f"{cl}/origId").astype(int) * 16 + read_cloud_field(f"{cl}/origProcId").astype(int)
+        o = np.argsort(ids)
+        return ids[o], read_cloud_field(f"{cl}/x").reshape(-1, 3)[o], read_cloud_field(f"{cl}/U").reshape(-1, 3)[o]
+    (ip, xp, up), (i1, x1, u1) = cloud(f"{case}/0.01"), cloud(f"{serial}/0.01")
+    z0 = cloud(f"{case}/0")[1][:, 2]
+    crossed = int(np.sum(np.abs(xp[:, 2] - z0) > L / 2)) if len(z0) == len(xp) else 0
+    ncell = len(read_internal_field(f"{serial}/0.01/U"))
+    dU = np.abs(read_internal_field(f"{case}/0.01/U", ncell) - read_internal_field(f"{serial}/0.01/U", ncell)).max()
+    same = np.array_equal(ip, i1)
+    dx = np.abs(xp - x1).max() if same else np.inf
+    du = np.abs(up - u1).max() if same else np.inf
+    check(same and dx < 1e-12 and du < 1e-9 and dU < 1e-9 and crossed > 0,
+          f"t = 0.01 against the serial run: max |dx| {dx:.1e} m (tolerance 1e-12), particle "
+          f"|dU| {du:.1e}, liquid |dU| {dU:.1e} m/s (1e-9); {crossed} particles through the ends")
 
 sw = sorted(glob.glob(f"{case}/postProcessing/oscillatingDrive/*/switching.dat"))
 rows = np.loadtxt(sw[0], comments="#", ndmin=2) if sw else np.zeros((0, 4))

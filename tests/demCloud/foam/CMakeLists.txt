@@ -37,7 +37,9 @@ set_tests_properties(demParticleFoam.redecomposedRestartContinues.np4
 # component, 54,000 migrations per simulated second (measured over 0.3 s: 16,174), about
 # 40 min on 2 cores. Not faster: at 10 m/s the soft contacts (kn = 5e4 N/m) let a
 # particle's centre reach a wall after 6 s, which the kernel now stops with an error
-foreach(variant "2;closed" "2;periodic" "4;closed" "4;periodic")
+# periodicAxial cuts the periodic direction (z slabs on 2, 2 x 2 in x and z on 4): wrapped
+# particles change processor, ghosts and emigrants reach across the cyclic ends
+foreach(variant "2;closed" "2;periodic" "4;closed" "4;periodic" "2;periodicAxial" "4;periodicAxial")
     list(GET variant 0 np)
     list(GET variant 1 box)
     add_test(NAME demProcessorExchange.migrationStress.${box}.np${np}

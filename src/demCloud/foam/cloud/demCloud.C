@@ -79,7 +79,6 @@ Foam::dem::demSettings Foam::demCloud::readSettings() const
         const dictionary& pd = dict_.subDict("periodic");
         checkDemKeywords(pd, {"directions"}, "periodic", false);
         const wordList dirs = pd.get<wordList>("directions");
-        const boundBox local(mesh_.points(), false);
         const boundBox global(mesh_.points(), true);
         const wordList axes({"x", "y", "z"});
         for (const word& d : dirs)
@@ -94,36 +93,45 @@ Foam::dem::demSettings Foam::demCloud::readSettings() const
             s.periodic.periodic[k] = true;
             s.periodic.lo[k] = global.min()[k];
             s.periodic.hi[k] = global.max()[k];
-            // a wrapped particle must stay on its processor
+            // The decomposition may cut the periodic direction: a particle
+            // wrapped through the cyclic ends then emigrates to the
+            // processor across them (processorCyclic patches), and ghosts
+            // reach over them, which the exchange's periodic images cover
+            // as long as those faces lie on the ends of this box
             const scalar L = global.max()[k] - global.min()[k];
-            label split =
-                (local.max()[k] - local.min()[k] < (1 - 1e-9)*L) ? 1 : 0;
-            // ... and every line along it: cyclic faces between two
-            // processors (processorCyclic, e.g. after a cut that is not a
-            // plane) would wrap particles onto another processor
-            word through;
+            const scalar tol = 1e-6*L;
+            word offEnds;
             for (const polyPatch& pp : mesh_.boundaryMesh())
             {
                 if (!isA<processorCyclicPolyPatch>(pp) || pp.empty()) continue;
                 const vector n = pp.faceAreas()[0]/mag(pp.faceAreas()[0]);
-                if (mag(n[k]) > 0.5)
+                if (mag(n[k]) <= 0.5) continue;
+                for (const point& c : pp.faceCentres())
                 {
-                    split = 1;
-                    through = pp.name();
+                    if
+                    (
+                        mag(c[k] - global.min()[k]) > tol
+                     && mag(c[k] - global.max()[k]) > tol
+                    )
+                    {
+                        offEnds = pp.name();
+                        break;
+                    }
                 }
             }
-            reduce(split, maxOp<label>());
-            if (split)
+            label bad = offEnds.empty() ? 0 : 1;
+            reduce(bad, maxOp<label>());
+            if (bad)
             {
                 FatalIOErrorInFunction(pd)
-                    << "The decomposition splits the periodic direction " << d
-                    << ": every processor's part of the mesh must span the"
-                    << " whole periodic length " << L << " m and hold whole"
-                    << " lines of cells along it"
-                    << (through.empty() ? word::null : word(" (processor " + Foam::name(Pstream::myProcNo()) + " has the cyclic faces " + through + ")"))
-                    << "; decompose across the other directions only, with"
-                    << " plane cuts (e.g. method simple with cell counts"
-                    << " divisible by the parts, or manual)" << exit(FatalIOError);
+                    << "The periodic direction " << d << " joins the planes "
+                    << global.min()[k] << " and " << global.max()[k] << " m"
+                    << " (the mesh's extent), but cyclic faces between two"
+                    << " processors lie elsewhere"
+                    << (offEnds.empty() ? word::null : word(" (processor " + Foam::name(Pstream::myProcNo()) + ", patch " + offEnds + ")"))
+                    << ": the cyclic patches of a periodic direction must be"
+                    << " the mesh's two end planes normal to it"
+                    << exit(FatalIOError);
             }
         }
     }

@@ -211,12 +211,39 @@ constexpr int stateDoublesFluid = 23;
 } // End anonymous namespace
 
 
-bool Foam::demProcessorExchange::nearPatch(const point& x, label n) const
+bool Foam::demProcessorExchange::nearFaces(const point& x, label n) const
 {
     const auto& tree = trees_[n];
     if (!tree || !boxes_[n].contains(x)) return false;
     const pointIndexHit hit = tree->findNearest(x, sqr(haloWidth_));
     return hit.hit();
+}
+
+
+bool Foam::demProcessorExchange::nearPatch(const point& x, label n) const
+{
+    if (nearFaces(x, n)) return true;
+    if (!periodic_.any()) return false;
+    // the images across the periodic ends x is near: -1, 0 or +1 box
+    // lengths per direction (one image per end a particle is near; two or
+    // three at an edge or corner of the box)
+    int lo[3], hi[3];
+    for (direction k = 0; k < 3; ++k)
+    {
+        lo[k] = hi[k] = 0;
+        if (!periodic_.periodic[k]) continue;
+        if (x[k] - periodic_.lo[k] < haloWidth_) hi[k] = 1;
+        if (periodic_.hi[k] - x[k] < haloWidth_) lo[k] = -1;
+    }
+    const dem::vec3 L = periodic_.length();
+    for (int i = lo[0]; i <= hi[0]; ++i)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+    for (int k = lo[2]; k <= hi[2]; ++k)
+    {
+        if (i == 0 && j == 0 && k == 0) continue;
+        if (nearFaces(x + vector(i*L[0], j*L[1], k*L[2]), n)) return true;
+    }
+    return false;
 }
 
 
@@ -549,9 +576,11 @@ void Foam::demProcessorExchange::migrate
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         if (P.ghost[i]) continue;
-        // a particle through a cyclic end is back in the box (and on this
-        // processor: periodic directions are not decomposed); the kernel's
-        // list build that follows wraps the same way
+        // a particle through a cyclic end is back in the box; where the
+        // decomposition cuts the periodic direction that is another
+        // processor's part (it emigrates below, to the neighbour whose
+        // processorCyclic faces its image is near); the kernel's list build
+        // that follows wraps the same way
         periodic.wrap(P.x[i]);
         if (!all && !nearPatch_[i]) continue;
         const point x(P.x[i][0], P.x[i][1], P.x[i][2]);
@@ -746,6 +775,7 @@ void Foam::demProcessorExchange::buildGhosts(dem::demSystem& s)
 void Foam::demProcessorExchange::rebuild(dem::demSystem& s)
 {
     system_ = &s;
+    periodic_ = s.settings().periodic;
     if (nGlobal0_ < 0)
     {
         double v[4];

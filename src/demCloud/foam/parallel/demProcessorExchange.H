@@ -93,6 +93,10 @@ class demProcessorExchange
         //  sent with the rebuild decision is read from it
         const dem::demSystem* system_ = nullptr;
 
+        //- Its periodic box (copied at each rebuild): the images nearPatch
+        //  tests
+        dem::demPeriodicBox periodic_;
+
         //- Every processor neighbours all others (2 processors, or a
         //  decomposition whose sub-domains all touch): the rebuild decision
         //  then travels as one flag in each step's ghost message, with no
@@ -173,8 +177,14 @@ class demProcessorExchange
         //- FatalError if the summed inventory v[0..3] changed
         void verifyInventory(const dem::demSystem& s, const double* v) const;
 
-        //- Is x within the halo width of the patch towards neighbour n?
+        //- Is x, or one of its periodic images, within the halo width of
+        //  the patch towards neighbour n? (An image matters where the
+        //  decomposition cuts a periodic direction: processorCyclic faces
+        //  lie at one end of the box, the particle near the other.)
         bool nearPatch(const point& x, label n) const;
+
+        //- Is x within the halo width of those faces (no images)?
+        bool nearFaces(const point& x, label n) const;
 
         //- Send own emigrants to their candidate neighbours; adopt
         //  immigrants. Returns the numbers that left and were adopted here.

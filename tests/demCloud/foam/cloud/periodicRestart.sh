@@ -2,8 +2,10 @@
 # Case test: a shaken bed in a box with periodic z ends (tests/cases/demPeriodicBox),
 # stopped at a write time and restarted, ends bit for bit where the uninterrupted run
 # ends, serial or on N processors. Particles cross the periodic ends (counted from the
-# jumps between writes). On N processors, a decomposition that splits the periodic
-# direction is refused with the keyword and the reason.
+# jumps between writes). On N processors, two more decompositions: z slabs (the periodic
+# direction cut, processorCyclic faces between processors at the ends) and a ragged cut
+# of 5 x 5 cells (cyclic faces on both sides of a cut); each ends bit for bit where the
+# serial run ends.
 #   periodicRestart.sh [N]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -23,6 +25,7 @@ prepare() {
     sed -i 's/^    seed        2021;/    seed        2021;\n    UFluctuation 1.0;/' "$d/constant/demCloudProperties"
     sed -i "s/^numberOfSubdomains .*/numberOfSubdomains $np;/" "$d/system/decomposeParDict"
     [ "$np" = 2 ] && sed -i "s/n           (2 2 1);/n           (2 1 1);/" "$d/system/decomposeParDict"
+    [ -n "${DECOMP:-}" ] && sed -i "s/n           ([0-9 ]*);/n           ($DECOMP);/" "$d/system/decomposeParDict"
     # 4 x 4 cells across: the simple decomposition cuts along planes
     sed -i "s/(5 5 9)/(${CELLS:-4 4 9})/" "$d/system/blockMeshDict"
     runIn "$d" blockMesh
@@ -38,16 +41,33 @@ run "$work/restarted"
 sed -i "s/^startFrom .*/startFrom       latestTime;/; s/^endTime .*/endTime         0.05;/" \
     "$work/restarted/system/controlDict"
 run "$work/restarted"
+others=()
 if [ "$np" -gt 1 ]; then
     runIn "$work/straight" reconstructPar
     runIn "$work/restarted" reconstructPar -latestTime
     np=1 prepare "$work/serial" 0.05
     runIn "$work/serial" demParticleFoam
+    # z slabs: particles wrapped through the ends change processor
+    DECOMP="1 1 $np" CELLS="4 4 12" prepare "$work/splitPeriodic" 0.05
+    # 5 x 5 cells across: the simple cuts are not planes, lines along z are split
+    CELLS="5 5 9" prepare "$work/splitLines" 0.05
+    for d in "$work/splitPeriodic" "$work/splitLines"; do
+        run "$d"
+        runIn "$d" reconstructPar
+        others+=("$d")
+    done
+    # (the serial mesh is 4 x 4 x 9; these two have other meshes: compared with their
+    # own serial runs)
+    for d in "${others[@]}"; do
+        cp -r "$d" "$d.serial"
+        rm -rf "$d.serial"/processor* "$d.serial"/0.0[0-9]*
+        runIn "$d.serial" demParticleFoam
+    done
 else
     ln -s "$work/straight" "$work/serial"
 fi
 
-"$DEM_PYTHON" - "$work/straight" "$work/restarted" "$work/serial" <<'PY'
+"$DEM_PYTHON" - "$work/straight" "$work/restarted" "$work/serial" "${others[@]}" <<'PY'
 import sys, os
 sys.path.insert(0, os.path.join(os.environ["DEM_PROJECT_DIR"], "tests", "tools"))
 import numpy as np
@@ -70,31 +90,14 @@ c = cloud(sys.argv[3], "0.05")
 ex, eu, ew = (np.abs(a[k] - c[k]).max() for k in (1, 2, 3))
 print(f"uninterrupted vs serial: max |dx| = {ex:.3e} m, |dU| = {eu:.3e} m/s, |domega| = {ew:.3e} 1/s")
 ok = ok and np.array_equal(a[0], c[0]) and max(dx, du, dw, ex, eu, ew) == 0
+for d in sys.argv[4:]:
+    p, q = cloud(d, "0.05"), cloud(d + ".serial", "0.05")
+    err = max(np.abs(p[k] - q[k]).max() for k in (1, 2, 3))
+    zs = [cloud(d + ".serial", t)[1][:, 2] for t in times]
+    cross = sum(int(np.sum(np.abs(b - a) > 0.045)) for a, b in zip(zs, zs[1:]))
+    print(f"{os.path.basename(d)}: decomposed vs serial max difference {err:.3e}; "
+          f"{cross} crossings of the periodic ends")
+    ok = ok and np.array_equal(p[0], q[0]) and err == 0 and cross > 0
 print("PASS" if ok else "FAIL")
 sys.exit(0 if ok else 1)
 PY
-
-if [ "$np" -gt 1 ]; then
-    # a decomposition across z would wrap particles onto another processor: refused
-    d="$work/splitPeriodic"
-    prepare "$d" 0.002 > /dev/null 2>&1 || true
-    sed -i "s/n           ([0-9 ]*);/n           (1 1 $np);/" "$d/system/decomposeParDict"
-    rm -rf "$d"/processor*
-    runIn "$d" decomposePar
-    if ( cd "$d" && mpirun -np "$np" --oversubscribe demParticleFoam -parallel > log.split 2>&1 ); then
-        echo "FAIL: a decomposition across the periodic direction was accepted"; exit 1
-    fi
-    grep -q "The decomposition splits the periodic direction z" "$d/log.split" \
-        || { echo "FAIL: no clear error:"; grep -A4 FATAL "$d/log.split" | head; exit 1; }
-    echo "decomposition across the periodic direction refused as expected"
-
-    # 5 x 5 cells across: the simple cuts are not planes, some lines along z are split
-    d="$work/splitLines"
-    CELLS="5 5 9" prepare "$d" 0.002
-    if ( cd "$d" && mpirun -np "$np" --oversubscribe demParticleFoam -parallel > log.split 2>&1 ); then
-        echo "FAIL: a decomposition that splits lines along the periodic direction was accepted"; exit 1
-    fi
-    grep -q "hold whole lines of cells along it" "$d/log.split" \
-        || { echo "FAIL: no clear error:"; grep -A4 FATAL "$d/log.split" | head; exit 1; }
-    echo "decomposition with cyclic faces between processors refused as expected"
-fi

@@ -2,14 +2,17 @@
 # Migration stress (issue 15): a gas of particles with random velocities and no gravity,
 # elastic (e = 1), in the closed demBox or the z-periodic demPeriodicBox, crossing the
 # processor patches back and forth (2 processors: one cut; 4: two cuts and the edge where
-# four processors meet). The decomposed run checks its inventory (count, mass, id set) at
+# four processors meet). periodicAxial cuts the periodic direction too (2 processors: z
+# slabs, the second cut across the cyclic ends; 4: 2 x 2 in x and z, whose edges include
+# the two where four processors meet through the cyclic ends), so that particles wrapped
+# through the ends change processor and ghosts reach across them. The decomposed run checks its inventory (count, mass, id set) at
 # every DEM step (checkParticlesEveryStep); the script asserts
 #   - a minimum number of migrations, counted twice: the log's total, and, independently,
 #     from the processor folders, the particles whose processor changed between two
 #     writes (a lower bound of the total: a particle may go and come back in between);
 #   - the same ids, once each, at every write, over the processors together;
 #   - positions and velocities at the end bitwise equal to the serial run's.
-#   migrationStress.sh N closed|periodic [endTime] [speed] [particles per species]
+#   migrationStress.sh N closed|periodic|periodicAxial [endTime] [speed] [particles per species]
 # Defaults: 0.05 s at up to 3 m/s per velocity component, 2 x 500 particles (a few seconds
 # of run time; thousands of migrations). The long label runs it with 1e6 and more.
 #   MIN_MIGRATIONS   the required log total (default 1000 on 4 processors, 500 on 2)
@@ -26,8 +29,8 @@ minMigrations=${MIN_MIGRATIONS:-$((np == 4 ? 1000 : 500))}
 case $np in 2|4) ;; *) echo "migrationStress.sh: N must be 2 or 4, not '$np'" >&2; exit 2 ;; esac
 case $box in
     closed) fixture=demBox ;;
-    periodic) fixture=demPeriodicBox ;;
-    *) echo "migrationStress.sh: the box must be closed or periodic, not '$box'" >&2; exit 2 ;;
+    periodic|periodicAxial) fixture=demPeriodicBox ;;
+    *) echo "migrationStress.sh: the box must be closed, periodic or periodicAxial, not '$box'" >&2; exit 2 ;;
 esac
 work=$(mktemp -d "${TMPDIR:-/tmp}/demTest-migrationStress-XXXXXX")
 trap '[ -n "${DEM_KEEP_TEST_CASES:-}" ] || rm -rf "$work"' EXIT
@@ -51,12 +54,16 @@ setUp() {
         && ! grep -q "e  *0\." "$cp" || { echo "FAIL: case set-up of $d"; exit 1; }
     sed -i 's/^value .*/value           (0 0 0);/' "$d/constant/g"
     [ -z "${MIGRATION_SKIN:-}" ] || sed -i "s/^timeStep /skin            $MIGRATION_SKIN;\ntimeStep /" "$cp"
-    # 6 x 6 cells across: the simple cuts are planes at mid-width (a ragged cut would put
-    # cyclic faces between processors, which a periodic box refuses)
-    sed -i 's/^\( *hex (0 1 2 3 4 5 6 7)\) ([0-9]* [0-9]* \([0-9]*\))/\1 (6 6 \2)/' "$d/system/blockMeshDict"
-    grep -q "(6 6 [0-9]*)" "$d/system/blockMeshDict" || { echo "FAIL: mesh set-up of $d"; exit 1; }
+    # 6 x 6 cells across (and 10 along z where z is cut): the simple cuts are planes at
+    # mid-width (and mid-length)
+    local nz=9 n="2 2 1"
+    [ "$np" = 2 ] && n="2 1 1"
+    [ "$box" = periodicAxial ] && { nz=10; n=$([ "$np" = 2 ] && echo "1 1 2" || echo "2 1 2"); }
+    sed -i "s/^\( *hex (0 1 2 3 4 5 6 7)\) ([0-9]* [0-9]* [0-9]*)/\1 (6 6 $nz)/" "$d/system/blockMeshDict"
+    grep -q "(6 6 $nz)" "$d/system/blockMeshDict" || { echo "FAIL: mesh set-up of $d"; exit 1; }
     sed -i "s/^numberOfSubdomains .*/numberOfSubdomains $np;/" "$d/system/decomposeParDict"
-    [ "$np" = 2 ] && sed -i "s/n           (2 2 1);/n           (2 1 1);/" "$d/system/decomposeParDict"
+    sed -i "s/n           (2 2 1);/n           ($n);/" "$d/system/decomposeParDict"
+    grep -q "n           ($n);" "$d/system/decomposeParDict" || { echo "FAIL: decomposition set-up of $d"; exit 1; }
     runIn "$d" blockMesh
     runIn "$d" demInsertParticles
 }
@@ -74,12 +81,13 @@ migrated=$("$DEM_PYTHON" -c "import sys; sys.path.insert(0, '$DEM_PROJECT_DIR/te
 from demLogTable import read_progress
 print(read_progress(open('$work/parallel/log.demParticleFoam').read())[0][-1]['migrations'])") || migrated=
 
-"$DEM_PYTHON" - "$work/serial" "$work/parallel" "$np" "${migrated:-0}" "$minMigrations" "$end" "$((2 * nEach))" <<'PY'
+"$DEM_PYTHON" - "$work/serial" "$work/parallel" "$np" "${migrated:-0}" "$minMigrations" "$end" "$((2 * nEach))" "$box" <<'PY'
 import sys, os, glob
 sys.path.insert(0, os.path.join(os.environ["DEM_PROJECT_DIR"], "tests", "tools"))
 import numpy as np
 from foamFieldIO import read_cloud_field
 serial, par, np_, logged, need, end, n = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5]), sys.argv[6], int(sys.argv[7])
+box = sys.argv[8]
 ok = True
 def fail(msg):
     global ok
@@ -90,22 +98,31 @@ times = sorted({os.path.basename(p) for p in glob.glob(f"{par}/processor0/[0-9]*
                 if os.path.isdir(f"{p}/lagrangian/demCloud")}, key=float)
 if len(times) < 5:
     fail(f"only {len(times)} written times with a cloud in processor0")
-owner_prev, changed = None, 0
+owner_prev, z_prev, changed, wrapped = None, None, 0, 0
 for t in times:
-    owner = {}
+    owner, z = {}, {}
     for p in range(np_):
-        f = f"{par}/processor{p}/{t}/lagrangian/demCloud/origId"
-        ids = read_cloud_field(f).astype(int) if os.path.exists(f) else np.array([], int)
-        for i in ids:
+        d = f"{par}/processor{p}/{t}/lagrangian/demCloud"
+        ids = read_cloud_field(f"{d}/origId").astype(int) if os.path.exists(f"{d}/origId") else np.array([], int)
+        zs = read_cloud_field(f"{d}/x")[:, 2] if len(ids) else []
+        for i, zi in zip(ids, zs):
             if i in owner:
                 fail(f"t = {t}: particle {i} on processors {owner[i]} and {p}")
             owner[i] = p
+            z[i] = zi
     if len(owner) != n:
         fail(f"t = {t}: {len(owner)} particles on the processors together, {n} inserted")
     if owner_prev is not None:
         changed += sum(1 for i, p in owner.items() if owner_prev.get(i) != p)
-    owner_prev = owner
-print(f"{len(times)} writes; processor changes between writes: {changed}; migrations in the log: {logged}")
+        # through the cyclic ends (z jumped by more than half the 90 mm box) onto another
+        # processor: the migrations a decomposition across the periodic direction adds
+        wrapped += sum(1 for i, p in owner.items()
+                       if owner_prev.get(i) != p and abs(z[i] - z_prev[i]) > 0.045)
+    owner_prev, z_prev = owner, z
+print(f"{len(times)} writes; processor changes between writes: {changed} ({wrapped} through "
+      f"the cyclic ends); migrations in the log: {logged}")
+if box == "periodicAxial" and wrapped < 20:
+    fail(f"only {wrapped} processor changes through the cyclic ends (need 20)")
 # a quarter of the log's requirement, but no more than a quarter of the particles per
 # write interval (over long intervals a particle is on either side by chance: a long run's
 # million migrations leave at most n changes per interval to see)
