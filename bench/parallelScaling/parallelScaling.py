@@ -243,8 +243,12 @@ def run_scene(case, solver, split, start, ranks, repeat):
 
 def mpirun_flags(np_, cores):
     """As the tutorials (etc/scripts/demDecomposition.sh, demMpirunFlags): more ranks than
-    cores yield their core while they wait (etc/bashrc's default); with a core each they poll."""
-    return ["--oversubscribe"] if np_ > cores else ["--mca", "mpi_yield_when_idle", "0"]
+    cores yield their core while they wait (etc/bashrc's default); with a core each they poll;
+    on one host, the shared-memory transport without the network ones' probing at the start."""
+    out = subprocess.check_output(
+        ["bash", "-c", '. "%s/etc/scripts/demDecomposition.sh" && demMpirunFlags %d'
+         % (ROOT, np_)], text=True)
+    return out.split()
 
 
 def liggghts_scaling(work, n, repeat):

@@ -13,7 +13,12 @@
 #                           yields its core, etc/bashrc's default); else
 #                           "--mca mpi_yield_when_idle 0": with a core per rank a waiting
 #                           rank polls for its neighbour's message instead of yielding
-#                           (docs/performance.md, "Waiting ranks that poll")
+#                           (docs/performance.md, "Waiting ranks that poll"). On one
+#                           host (no hostfile, no batch allocation, no transport chosen
+#                           in OMPI_MCA_pml/OMPI_MCA_btl) also "--mca pml ob1 --mca btl
+#                           self,vader": the shared-memory transport Open MPI picks there
+#                           anyway, without probing the network ones first (0.2 s of
+#                           every start, docs/performance.md)
 #   demWriteSimpleDecomposition NX NY NZ
 #                           system/decomposeParDict: method simple, n (NX NY NZ)
 #                           (e.g. axial slabs of a drum: 1 1 N)
@@ -39,11 +44,23 @@ demDefaultProcsBeside()
 
 demMpirunFlags()
 {
+    local flags
     if [ "$1" -gt "$(demCores)" ]; then
-        echo "--oversubscribe"
+        flags="--oversubscribe"
     else
-        echo "--mca mpi_yield_when_idle 0"
+        flags="--mca mpi_yield_when_idle 0"
     fi
+    if demSingleHost; then
+        flags="$flags --mca pml ob1 --mca btl self,vader"
+    fi
+    echo "$flags"
+}
+
+# true when mpirun will start every rank on this host and the user chose no transport
+demSingleHost()
+{
+    [ -z "${OMPI_MCA_orte_default_hostfile:-}${OMPI_MCA_pml:-}${OMPI_MCA_btl:-}" ] \
+        && [ -z "${SLURM_JOB_ID:-}${PBS_JOBID:-}${LSB_JOBID:-}${PE_HOSTFILE:-}" ]
 }
 
 demWriteSimpleDecomposition()
