@@ -9,7 +9,9 @@ cylindrical region turning about its axis, pair granular Hertz-Mindlin with
 history), which are run in the same script. The codes are interleaved
 (ours, LIGGGHTS, LAMMPS, ours, ... : a load change on a shared machine hits all
 of them) and each is run --repeat times; the table gives the fastest run of
-each with the spread (slowest/fastest).
+each with the spread (slowest/fastest). Every timed run is bound to the same
+core (--cpu; by default the faster of the cores in a short calibration that is
+printed): the cores of a shared virtual machine can differ in speed.
 
 Printed per size and code: particle-steps/s of the timed steps (wall clock;
 the peers report wall-clock loop times; per CPU-second where known), contacts per particle
@@ -21,6 +23,7 @@ The benchmark is not part of the test suite.
 Usage (repository root):  . etc/bashrc && python3 bench/demThroughput/demThroughput.py
     [--sizes 300 20000 200000] [--warmup 2000] [--steps S...] [--repeat 3]
     [--wall cylinder|mesh|both] [--no-linear] [--no-liggghts] [--no-lammps] [--out FILE]
+    [--cpu auto|none|K]
 A full run at 200,000 particles takes about an hour on a 2-core machine:
 --sizes 300 20000 for a quick one.
 """
@@ -36,9 +39,16 @@ import time
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 
 
-def run(cmd, cwd=None):
+# the core every timed run is bound to (None: not bound); see --cpu
+CPU = None
+
+
+def run(cmd, cwd=None, cpu="default"):
     """Run cmd, return (stdout+stderr text, peak RSS in bytes, CPU seconds) of that child."""
-    p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    cpu = CPU if cpu == "default" else cpu
+    pin = (lambda: os.sched_setaffinity(0, {cpu})) if cpu is not None else None
+    p = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                         preexec_fn=pin)
     out = p.stdout.read()
     _, status, ru = os.wait4(p.pid, 0)
     p.returncode = os.waitstatus_to_exitcode(status)
@@ -114,7 +124,11 @@ def main():
     ap.add_argument("--out", default=None, help="also write the table (markdown) here")
     ap.add_argument("--repeat", type=int, default=3,
                     help="interleaved runs per code and size; the fastest is kept, with the spread")
+    ap.add_argument("--cpu", default="auto",
+                    help="the core every timed run (ours and the peers') is bound to: a number, "
+                         "'auto' (the fastest core of a short calibration run on each) or 'none'")
     args = ap.parse_args()
+    global CPU
     steps = args.steps or [20000 if n <= 1000 else 2000 if n <= 50000 else 500 for n in args.sizes]
     if len(steps) == 1:
         steps = steps * len(args.sizes)
@@ -122,6 +136,27 @@ def main():
     have_lig = not args.no_liggghts and ensure_package("liggghts", "liggghts")
     have_lmp = not args.no_lammps and ensure_package("lmp", "lammps")
     walls = ["cylinder", "mesh"] if args.wall == "both" else [args.wall]
+    # The cores of a shared virtual machine need not be equally fast (measured here: one of
+    # two 30 % slower than the other for an hour, neighbours on the host), and an unbound
+    # process lands on either: every code runs on the same core, so that their ratios do not
+    # depend on where each run landed. The calibration's figures are printed.
+    cores = sorted(os.sched_getaffinity(0))
+    if args.cpu == "none":
+        CPU = None
+    elif args.cpu == "auto":
+        speed = {}
+        for rnd in range(2):
+            for c in cores:
+                out, _, _ = run([exe, "-n", "2000", "-warmup", "200", "-steps", "1000"], cpu=c)
+                m = re.search(r"psps=([0-9.e+]+)", out)
+                speed[c] = max(speed.get(c, 0.0), float(m.group(1)) if m else 0.0)
+        CPU = max(cores, key=lambda c: speed[c])
+        print("cores (calibration, 2,000 particles, fastest of 2): %s; timed runs on core %d"
+              % (", ".join("%d: %.3e" % (c, speed[c]) for c in cores), CPU), flush=True)
+    else:
+        CPU = int(args.cpu)
+        if CPU not in cores:
+            raise SystemExit("--cpu %d: not one of this process's cores %s" % (CPU, cores))
 
     rows = []
     for n, s in zip(args.sizes, steps):
@@ -182,7 +217,8 @@ def main():
             r["rss"]))
     lines.append("\nfastest of %d interleaved runs per code; spread = slowest/fastest; ratios of the "
                  "wall-clock figures; per CPU-s: ours from getrusage, LAMMPS from its '%% CPU use' "
-                 "line (LIGGGHTS 3.8 prints none)" % args.repeat)
+                 "line (LIGGGHTS 3.8 prints none); %s" % (args.repeat,
+                 "every run on core %d" % CPU if CPU is not None else "runs not bound to a core"))
     big = [r for r in rows if r["code"] == "demFoam(%s)" % walls[0] and r["n"] >= 20000]
     if len(big) >= 2:
         c = {r["n"]: 1 / r["psps"] for r in big}

@@ -59,20 +59,26 @@ REALTIME = False
 PIPE_SPLIT = "axial"
 
 
-def sh(cmd, cwd, log, timed=False):
+def sh(cmd, cwd, log, timed=False, core=None):
     """Run cmd in cwd, output to log; return wall seconds. Exit on failure. A timed run
-    under --realtime: SCHED_FIFO, with a spinner on the other cores for fewer ranks."""
+    under --realtime: SCHED_FIFO, with a spinner on the other cores for fewer ranks. core:
+    bind the (serial) run to that core, the spinners to the others."""
     spinners = []
+    cores = sorted(os.sched_getaffinity(0))
+    pin = (lambda c: (lambda: os.sched_setaffinity(0, c))) if core is not None else (lambda c: None)
     if REALTIME and not timed and cmd[0] in ("demParticleFoam", "mpirun"):
         cmd = ["chrt", "-f", "50"] + cmd      # the settling runs, untimed
     if timed and REALTIME:
         ranks = int(cmd[cmd.index("-np") + 1]) if "-np" in cmd else 1
-        for _ in range(max(0, (os.cpu_count() or 1) - ranks)):
-            spinners.append(subprocess.Popen(["chrt", "-f", "40", "sh", "-c", "while :; do :; done"]))
+        others = [c for c in cores if c != core] if core is not None else [None]*(len(cores) - ranks)
+        for c in others[:max(0, len(cores) - ranks)]:
+            spinners.append(subprocess.Popen(["chrt", "-f", "40", "sh", "-c", "while :; do :; done"],
+                                             preexec_fn=pin({c}) if c is not None else None))
         cmd = ["chrt", "-f", "50"] + cmd
     t0 = time.time()
     with open(os.path.join(cwd, log), "w") as f:
-        rc = subprocess.call(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT)
+        rc = subprocess.call(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT,
+                             preexec_fn=pin({core}) if core is not None else None)
     dt = time.time() - t0
     for p in spinners:
         p.kill()
@@ -219,6 +225,7 @@ def run_scene(case, solver, split, start, ranks, repeat):
     times = {r: [] for r in ranks}
     dem = {r: [] for r in ranks}
     info = {}
+    serialByCore = {}
     for rep in range(repeat):
         for np_ in ranks:
             # the decomposition of this rank count in place
@@ -233,11 +240,23 @@ def run_scene(case, solver, split, start, ranks, repeat):
             cmd = [solver] if np_ == 1 else (
                 ["mpirun", "-np", str(np_)] + mpirun_flags(np_, cores) + [solver, "-parallel"])
             log = "log.run.%d.%d" % (np_, rep)
-            times[np_].append(sh(cmd, case, log, timed=True))
+            # the serial runs take the cores in turn: the cores of a shared virtual machine
+            # need not be equally fast (one of two measured 30 % slower for an hour)
+            core = sorted(os.sched_getaffinity(0))[rep % len(os.sched_getaffinity(0))] \
+                if np_ == 1 else None
+            times[np_].append(sh(cmd, case, log, timed=True, core=core))
+            if core is not None:
+                serialByCore.setdefault(core, []).append(times[np_][-1])
             info[np_] = parse_log(os.path.join(case, log))
             if info[np_]["dem"]:
                 dem[np_].append(info[np_]["dem"])
-            print("    run %d, %d rank(s): %.1f s" % (rep + 1, np_, times[np_][-1]), flush=True)
+            print("    run %d, %d rank(s)%s: %.1f s" % (rep + 1, np_, " on core %d" % core
+                                                      if core is not None else "",
+                                                      times[np_][-1]), flush=True)
+    if serialByCore:
+        print("    serial, fastest per core: %s" % ", ".join(
+            "core %d %.2f s" % (c, min(t)) for c, t in sorted(serialByCore.items())), flush=True)
+    info["serialByCore"] = {c: min(t) for c, t in serialByCore.items()}
     return times, dem, info
 
 
@@ -297,6 +316,7 @@ def main():
     work = a.keep or tempfile.mkdtemp(prefix="demBench-scaling-")
     os.makedirs(work, exist_ok=True)
     rows = []
+    percore = {}
     for name in a.scenes:
         spec = SCENES[name]
         print("%s: preparing in %s" % (name, work), flush=True)
@@ -305,6 +325,7 @@ def main():
         else:
             case, solver, split = prepare_drum(work, name, spec)
         times, dem, info = run_scene(case, solver, split, spec["settle"], ranks, a.repeat)
+        percore[name] = info.pop("serialByCore")
         base = min(times[1])
         mbase = statistics.median(times[1])
         dbase = min(dem[1]) if dem[1] else None
@@ -335,6 +356,10 @@ def main():
         print("| %s | %s | %d | %.1f | %.0f %% | %.2f | %.2f | %.2f | %s | %s | %s |"
               % (r[0], r[1], r[2], r[3], 100*r[4], r[5], r[6], r[7], r[8], r[9], r[10]))
     print()
+    print("Serial runs, fastest per core (the serial runs take the cores in turn; the speed-ups "
+          "above are against the fastest serial run on any core): " + "; ".join(
+              "%s %s" % (n, ", ".join("core %d %.2f s" % (c, t) for c, t in sorted(pc.items())))
+              for n, pc in percore.items()))
     print("Machine: %d cores (%s)%s; windows: %s" % (cores, cpu_name(),
           ", timed runs SCHED_FIFO (--realtime)" if REALTIME else "", ", ".join(
         "%s %g..%g s" % (s, SCENES[s]["settle"], SCENES[s]["end"]) for s in a.scenes))
