@@ -14,6 +14,7 @@
 #include "OFstream.H"
 #include "OSspecific.H"
 #include "processorCyclicPolyPatch.H"
+#include "cyclicPolyPatch.H"
 
 #include <cmath>
 #include <sstream>
@@ -93,17 +94,21 @@ Foam::dem::demSettings Foam::demCloud::readSettings() const
             s.periodic.periodic[k] = true;
             s.periodic.lo[k] = global.min()[k];
             s.periodic.hi[k] = global.max()[k];
-            // The decomposition may cut the periodic direction: a particle
-            // wrapped through the cyclic ends then emigrates to the
-            // processor across them (processorCyclic patches), and ghosts
-            // reach over them, which the exchange's periodic images cover
-            // as long as those faces lie on the ends of this box
+            // The box wraps at the mesh's extent, so the cyclic faces normal
+            // to the direction must lie on its two end planes (else a particle
+            // would cross a cyclic the box does not wrap at). The
+            // decomposition may cut the periodic direction: a particle
+            // wrapped through the ends then emigrates to the processor
+            // across them (processorCyclic patches), and ghosts reach over
+            // them, which the exchange's periodic images cover.
             const scalar L = global.max()[k] - global.min()[k];
             const scalar tol = 1e-6*L;
             word offEnds;
             for (const polyPatch& pp : mesh_.boundaryMesh())
             {
-                if (!isA<processorCyclicPolyPatch>(pp) || pp.empty()) continue;
+                const bool cyclicFaces =
+                    isA<processorCyclicPolyPatch>(pp) || isA<cyclicPolyPatch>(pp);
+                if (!cyclicFaces || pp.empty()) continue;
                 const vector n = pp.faceAreas()[0]/mag(pp.faceAreas()[0]);
                 if (mag(n[k]) <= 0.5) continue;
                 for (const point& c : pp.faceCentres())
@@ -125,10 +130,11 @@ Foam::dem::demSettings Foam::demCloud::readSettings() const
             {
                 FatalIOErrorInFunction(pd)
                     << "The periodic direction " << d << " joins the planes "
-                    << global.min()[k] << " and " << global.max()[k] << " m"
-                    << " (the mesh's extent), but cyclic faces between two"
-                    << " processors lie elsewhere"
-                    << (offEnds.empty() ? word::null : word(" (processor " + Foam::name(Pstream::myProcNo()) + ", patch " + offEnds + ")"))
+                    << Foam::name(global.min()[k]) << " and "
+                    << Foam::name(global.max()[k]) << " m"
+                    << " (the mesh's extent), but cyclic faces normal to it"
+                    << " lie elsewhere"
+                    << (offEnds.empty() ? word::null : word(" (" + (Pstream::parRun() ? "processor " + Foam::name(Pstream::myProcNo()) + ", " : std::string()) + "patch " + offEnds + ")"))
                     << ": the cyclic patches of a periodic direction must be"
                     << " the mesh's two end planes normal to it"
                     << exit(FatalIOError);

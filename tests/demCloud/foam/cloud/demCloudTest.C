@@ -8,6 +8,7 @@
 #include "IFstream.H"
 #include "OSspecific.H"
 
+#include <fstream>
 #include <sstream>
 
 using namespace Foam;
@@ -211,6 +212,41 @@ TEST(demCloud, snapshotsAreWrittenWhileTheRunGoes)
     while (is.getLine(line)) if (line.find("<DataSet") != string::npos) ++n;
     EXPECT_EQ(n, 6);
     EXPECT_TRUE(isFile(c->dir() + "/VTK/demCloudSnapshots/demCloud_000005.vtp"));
+}
+
+
+TEST(demCloud, cyclicFacesOffThePeriodicEndsAreRefused)
+{
+    // The box wraps z at the mesh's extent, 0 .. 100 mm here, but the cyclic
+    // ends of the main block lie at 0 and 90 mm (a walled block reaches to
+    // 100 mm beside it): a particle would cross the cyclic at 90 mm while the
+    // box wraps at 100 mm
+    demTest::foamCase c("demPeriodicBox");
+    {
+        std::ofstream f(c.dir() + "/system/blockMeshDict");
+        f << "FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }\n"
+             "scale 0.001;\n"
+             "vertices ((0 0 0) (50 0 0) (50 50 0) (0 50 0) (0 0 90) (50 0 90) (50 50 90)\n"
+             "    (0 50 90) (60 0 0) (60 50 0) (60 0 90) (60 50 90) (50 0 100) (60 0 100)\n"
+             "    (60 50 100) (50 50 100));\n"
+             "blocks (hex (0 1 2 3 4 5 6 7) (5 5 9) simpleGrading (1 1 1)\n"
+             "    hex (1 8 9 2 5 10 11 6) (1 5 9) simpleGrading (1 1 1)\n"
+             "    hex (5 10 11 6 12 13 14 15) (1 5 1) simpleGrading (1 1 1));\n"
+             "boundary (\n"
+             "    zMin { type cyclic; neighbourPatch zMax; faces ((0 3 2 1)); }\n"
+             "    zMax { type cyclic; neighbourPatch zMin; faces ((4 5 6 7)); }\n"
+             ");\n"
+             "defaultPatch { name walls; type wall; }\n";
+    }
+    ASSERT_EQ(c.run("blockMesh"), 0);
+    demParticleColumns p;
+    p.append(vector(0.02, 0.03, 0.045), Zero, Zero, 3.3e-3, 0, 0, 0);
+    writeDemCloud(c.mesh(), "demCloud", p);
+    const std::string msg = demTest::fatalMessage([&] { demCloud cloud(c.mesh()); });
+    EXPECT_NE(msg.find("The periodic direction z joins the planes 0 and 0.1 m (the mesh's extent), "
+                       "but cyclic faces normal to it lie elsewhere"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("patch zMax"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("demCloudProperties"), std::string::npos) << msg;
 }
 
 
