@@ -63,22 +63,24 @@ def sh(cmd, cwd, log, timed=False, core=None):
     """Run cmd in cwd, output to log; return wall seconds. Exit on failure. A timed run
     under --realtime: SCHED_FIFO, with a spinner on the other cores for fewer ranks. core:
     bind the (serial) run to that core, the spinners to the others."""
+    def on(c):
+        """preexec_fn binding the child to core c (None: unbound)"""
+        return (lambda: os.sched_setaffinity(0, {c})) if c is not None else None
     spinners = []
     cores = sorted(os.sched_getaffinity(0))
-    pin = (lambda c: (lambda: os.sched_setaffinity(0, c))) if core is not None else (lambda c: None)
     if REALTIME and not timed and cmd[0] in ("demParticleFoam", "mpirun"):
         cmd = ["chrt", "-f", "50"] + cmd      # the settling runs, untimed
     if timed and REALTIME:
         ranks = int(cmd[cmd.index("-np") + 1]) if "-np" in cmd else 1
-        others = [c for c in cores if c != core] if core is not None else [None]*(len(cores) - ranks)
+        # a bound run's spinners take the other cores; an unbound run's are unbound too
+        others = [c for c in cores if c != core] if core is not None else [None] * len(cores)
         for c in others[:max(0, len(cores) - ranks)]:
             spinners.append(subprocess.Popen(["chrt", "-f", "40", "sh", "-c", "while :; do :; done"],
-                                             preexec_fn=pin({c}) if c is not None else None))
+                                             preexec_fn=on(c)))
         cmd = ["chrt", "-f", "50"] + cmd
     t0 = time.time()
     with open(os.path.join(cwd, log), "w") as f:
-        rc = subprocess.call(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT,
-                             preexec_fn=pin({core}) if core is not None else None)
+        rc = subprocess.call(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT, preexec_fn=on(core))
     dt = time.time() - t0
     for p in spinners:
         p.kill()
@@ -210,7 +212,6 @@ def parse_log(path):
 
 
 def run_scene(case, solver, split, start, ranks, repeat):
-    cores = os.cpu_count() or 1
     for np_ in ranks:
         if np_ > 1:
             for p in os.listdir(case):
@@ -238,12 +239,12 @@ def run_scene(case, solver, split, start, ranks, repeat):
                                     os.path.join(case, "processor%d" % k))
             clean_later_times(case, start)
             cmd = [solver] if np_ == 1 else (
-                ["mpirun", "-np", str(np_)] + mpirun_flags(np_, cores) + [solver, "-parallel"])
+                ["mpirun", "-np", str(np_)] + mpirun_flags(np_) + [solver, "-parallel"])
             log = "log.run.%d.%d" % (np_, rep)
             # the serial runs take the cores in turn: the cores of a shared virtual machine
             # need not be equally fast (one of two measured 30 % slower for an hour)
-            core = sorted(os.sched_getaffinity(0))[rep % len(os.sched_getaffinity(0))] \
-                if np_ == 1 else None
+            mine = sorted(os.sched_getaffinity(0))
+            core = mine[rep % len(mine)] if np_ == 1 else None
             times[np_].append(sh(cmd, case, log, timed=True, core=core))
             if core is not None:
                 serialByCore.setdefault(core, []).append(times[np_][-1])
@@ -260,7 +261,7 @@ def run_scene(case, solver, split, start, ranks, repeat):
     return times, dem, info
 
 
-def mpirun_flags(np_, cores):
+def mpirun_flags(np_):
     """As the tutorials (etc/scripts/demDecomposition.sh, demMpirunFlags): more ranks than
     cores yield their core while they wait (etc/bashrc's default); with a core each they poll;
     on one host, the shared-memory transport without the network ones' probing at the start."""
@@ -286,7 +287,7 @@ def liggghts_scaling(work, n, repeat):
     for rep in range(repeat):
         for np_ in (1, 2):
             cmd = ["liggghts", "-in", inp] if np_ == 1 else (
-                ["mpirun", "-np", "2"] + mpirun_flags(2, os.cpu_count() or 1)
+                ["mpirun", "-np", "2"] + mpirun_flags(2)
                 + ["liggghts", "-in", inp])
             times[np_].append(sh(cmd, d, "log.%d.%d" % (np_, rep), timed=True))
     return times
