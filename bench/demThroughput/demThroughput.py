@@ -145,7 +145,7 @@ def main():
         CPU = None
     elif args.cpu == "auto":
         speed = {}
-        for rnd in range(2):
+        for _ in range(2):
             for c in cores:
                 out, _, _ = run([exe, "-n", "2000", "-warmup", "200", "-steps", "1000"], cpu=c)
                 m = re.search(r"psps=([0-9.e+]+)", out)
