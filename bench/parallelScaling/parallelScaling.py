@@ -29,7 +29,11 @@ every parallel run wait for descheduled ranks at each DEM step and the figures m
 
 Usage (repository root):  . etc/bashrc && python3 bench/parallelScaling/parallelScaling.py
     [--scenes drum300 drum20k pipe] [--repeat 3] [--ranks 1 2] [--no-liggghts]
-    [--realtime] [--keep DIR]
+    [--realtime] [--keep DIR [--prepare-only]]
+
+With --keep DIR a scene prepared there by an earlier run (same parameters) is reused, so the
+hour of settling of drum200k can run at any time (--prepare-only, e.g. under nice while the
+machine does other work) and the timed runs later on a quiet machine.
 """
 import argparse
 import os
@@ -107,8 +111,32 @@ def write_decomposition(case, n, nprocs):
                 % (nprocs, " ".join(str(k) for k in n)))
 
 
+PREPARED = ".demBenchPrepared"
+
+
+def prepared(case, spec):
+    """A case that an earlier run with the same --keep folder prepared for this scene (the
+    marker holds the scene's parameters, so a changed scene is prepared anew)."""
+    try:
+        return open(os.path.join(case, PREPARED)).read() == repr(sorted(spec.items()))
+    except OSError:
+        return False
+
+
+def mark_prepared(case, spec):
+    with open(os.path.join(case, PREPARED), "w") as f:
+        f.write(repr(sorted(spec.items())))
+
+
 def prepare_drum(work, name, spec):
     case = os.path.join(work, name)
+    if prepared(case, spec):
+        print("  %s: settled case of an earlier run reused" % name, flush=True)
+        for p in os.listdir(case):
+            if p.startswith("np") and ".processor" in p:
+                shutil.rmtree(os.path.join(case, p))
+        return case, "demParticleFoam", (1, 1)
+    shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(os.path.join(DRUM, "H-N3A3"), case,
                     ignore=shutil.ignore_patterns("[0-9]*", "processor*", "log.*", "postProcessing"))
     for sub in ("system", "constant"):
@@ -154,12 +182,21 @@ def prepare_drum(work, name, spec):
     set_entry(cd, "writeInterval", spec["end"] - spec["settle"])
     set_entry(cd, "startFrom", "startTime")
     set_entry(cd, "startTime", spec["settle"])
+    mark_prepared(case, spec)
     return case, "demParticleFoam", (1, 1)
 
 
 def prepare_pipe(work, spec):
     src = os.path.join(ROOT, "tutorials", "oscillatingPipe")
     case = os.path.join(work, "pipe")
+    split = (1, 1) if PIPE_SPLIT == "axial" else (2, 1)
+    if prepared(case, spec):
+        print("  pipe: prepared case of an earlier run reused", flush=True)
+        for p in os.listdir(case):
+            if p.startswith("np") and ".processor" in p:
+                shutil.rmtree(os.path.join(case, p))
+        return case, "demPimpleFoam", split
+    shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(src, case, ignore=shutil.ignore_patterns(
         "[1-9]*", "0.[0-9]*", "processor*", "log.*", "postProcessing"))
     allrun = os.path.join(case, "Allrun")
@@ -185,7 +222,8 @@ def prepare_pipe(work, spec):
     for t in os.listdir(case):
         if re.match(r"^[0-9.e-]+$", t) and float(t) > spec["settle"] + 1e-9:
             shutil.rmtree(os.path.join(case, t))
-    return case, "demPimpleFoam", (1, 1) if PIPE_SPLIT == "axial" else (2, 1)
+    mark_prepared(case, spec)
+    return case, "demPimpleFoam", split
 
 
 def clean_later_times(case, start):
@@ -276,8 +314,10 @@ def liggghts_scaling(work, n, repeat):
     if not shutil.which("liggghts") or not shutil.which("demThroughput"):
         return None
     d = os.path.join(work, "liggghts%d" % n)
+    shutil.rmtree(d, ignore_errors=True)
     os.makedirs(d)
-    steps = 2000
+    # 4e7 particle-steps (2,000 steps at 20,000): a LIGGGHTS run of a minute or less
+    steps = max(200, int(4e7/n))
     # the driver writes its Hertz-Mindlin drum for LIGGGHTS (and times our kernel on it)
     subprocess.check_call(["demThroughput", "-n", str(n), "-steps", str(steps), "-warmup", "200",
                            "-liggghts", d],
@@ -300,6 +340,9 @@ def main():
     ap.add_argument("--ranks", type=int, nargs="+", default=None)
     ap.add_argument("--no-liggghts", action="store_true")
     ap.add_argument("--keep", default=None, help="work folder to keep (default: a temporary one)")
+    ap.add_argument("--prepare-only", action="store_true",
+                    help="prepare (settle) the scenes in the --keep folder and stop; a later run "
+                         "with the same --keep reuses them")
     ap.add_argument("--realtime", action="store_true", help="SCHED_FIFO timed runs (root)")
     ap.add_argument("--pipe-split", choices=["axial", "vertical"], default="axial",
                     help="the pipe's decomposition: slabs along the axis (the tutorial's) or "
@@ -314,6 +357,8 @@ def main():
         os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
     cores = os.cpu_count() or 1
     ranks = a.ranks or ([1, 2, 4] if cores >= 4 else [1, 2])
+    if a.prepare_only and not a.keep:
+        ap.error("--prepare-only needs --keep DIR")
     work = a.keep or tempfile.mkdtemp(prefix="demBench-scaling-")
     os.makedirs(work, exist_ok=True)
     rows = []
@@ -325,6 +370,8 @@ def main():
             case, solver, split = prepare_pipe(work, spec)
         else:
             case, solver, split = prepare_drum(work, name, spec)
+        if a.prepare_only:
+            continue
         times, dem, info = run_scene(case, solver, split, spec["settle"], ranks, a.repeat)
         percore[name] = info.pop("serialByCore")
         base = min(times[1])
@@ -348,6 +395,9 @@ def main():
                     rows.append(("LIGGGHTS drum %d" % SCENES[name]["n"], SCENES[name]["n"], np_, best,
                                  max(lt[np_])/best - 1, b/best, b/best/np_,
                                  statistics.median(lt[1])/statistics.median(lt[np_]), "-", "-", "-"))
+    if a.prepare_only:
+        print("prepared in %s: %s" % (work, " ".join(a.scenes)))
+        return
     print()
     print("| scene | particles | ranks | wall s of the solver (fastest of %d) | spread | speed-up "
           "| efficiency | speed-up of the medians | DEM wall s per simulated s (speed-up) "

@@ -80,22 +80,39 @@ struct contactForce
     }
 }
 
-//- Tangential part shared by both laws (spring with history + Coulomb slider)
+//- The tangential spring's step, shared by both laws: the stored
+//  displacement rotated into the current tangent plane, then the tangential
+//  displacement of the step (vt dt) added. A function of the geometry and the
+//  kinematics only, so the pair loop can take it in a pass of its own.
+[[gnu::always_inline]] inline void advanceSpring
+(
+    vec3& hist, const vec3& n, const vec3& vt, double dt
+)
+{
+    rotateIntoTangentPlane(hist, n);
+    hist += vt*dt;
+}
+
+//- The tangential velocity of the contact point (normal part removed)
+[[gnu::always_inline]] inline vec3 tangentialPart(const vec3& vrel, const vec3& n)
+{
+    return vrel - vrel.dot(n)*n;
+}
+
+//- Tangential force from the advanced spring (spring + Coulomb slider),
+//  shared by both laws
 //
 //  The spring alone is truncated to the Coulomb limit mu Fn+ (Fn+ = max(Fn, 0)):
 //  the stored displacement never takes the dashpot in, so that a spring
 //  stiffening while loading (Mindlin: k_t ~ sqrt(delta)) cannot turn the
 //  friction along the slip. Sticking, the spring and dashpot act together,
 //  capped at mu Fn+ as well.
-[[gnu::always_inline]] inline vec3 tangentialForce
+[[gnu::always_inline]] inline vec3 slidingLimitedForce
 (
-    double kt, double etaT, double mu, double FnPos,
-    const vec3& n, const vec3& vt, const vec3& vtd, double dt, vec3& hist,
+    double kt, double etaT, double mu, double FnPos, const vec3& vtd, vec3& hist,
     bool& slip
 )
 {
-    rotateIntoTangentPlane(hist, n);
-    hist += vt*dt;
     const double FtMax = mu*FnPos;
     const vec3 Fs = -kt*hist;
     const double Fs2 = Fs.squaredNorm();
@@ -154,15 +171,25 @@ struct linearSpringDashpot
         const vec3& vrel, const vec3& vdamp, double dt, vec3& hist
     )
     {
+        advanceSpring(hist, n, tangentialPart(vrel, n), dt);
+        return evaluateAdvanced(p, q, delta, n, vdamp, hist);
+    }
+
+    //- The law, given the spring advanced by advanceSpring
+    [[gnu::always_inline]] static inline contactForce evaluateAdvanced
+    (
+        const pairParams& p, const prelude& q, double delta, const vec3& n,
+        const vec3& vdamp, vec3& hist
+    )
+    {
         contactForce c;
         const double sm = q.sm;
         const double vnd = vdamp.dot(n);
         c.Fn = clippedNormal(p.kn*delta - p.etaNFactor*sm*vnd, p.clipFn);
         c.kn = p.kn;
-        const vec3 vt = vrel - vrel.dot(n)*n;
         const vec3 vtd = vdamp - vnd*n;
-        c.Ft = tangentialForce(p.kt, p.etaTFactor*sm, p.mu, std::max(c.Fn, 0.0), n, vt, vtd,
-            dt, hist, c.slip);
+        c.Ft = slidingLimitedForce(p.kt, p.etaTFactor*sm, p.mu, std::max(c.Fn, 0.0), vtd,
+            hist, c.slip);
         c.F = c.Fn*n + c.Ft;
         return c;
     }
@@ -200,6 +227,17 @@ struct hertzMindlin
         const vec3& vrel, const vec3& vdamp, double dt, vec3& hist
     )
     {
+        advanceSpring(hist, n, tangentialPart(vrel, n), dt);
+        return evaluateAdvanced(p, q, delta, n, vdamp, hist);
+    }
+
+    //- The law, given the spring advanced by advanceSpring
+    [[gnu::always_inline]] static inline contactForce evaluateAdvanced
+    (
+        const pairParams& p, const prelude& q, double delta, const vec3& n,
+        const vec3& vdamp, vec3& hist
+    )
+    {
         contactForce c;
         const double a = q.a;
         const double Sn = 2*p.Estar*a;
@@ -210,9 +248,8 @@ struct hertzMindlin
         const double vnd = vdamp.dot(n);
         c.Fn = clippedNormal((2.0/3.0)*Sn*delta - gn*vnd, p.clipFn);
         c.kn = Sn;
-        const vec3 vt = vrel - vrel.dot(n)*n;
         const vec3 vtd = vdamp - vnd*n;
-        c.Ft = tangentialForce(St, gt, p.mu, std::max(c.Fn, 0.0), n, vt, vtd, dt, hist, c.slip);
+        c.Ft = slidingLimitedForce(St, gt, p.mu, std::max(c.Fn, 0.0), vtd, hist, c.slip);
         c.F = c.Fn*n + c.Ft;
         return c;
     }

@@ -71,6 +71,8 @@ void Foam::dem::demSystem::rebuild()
     // springs of the old list, sorted by (id_a, id_b), to find them again
     const bool rollHist = rolling_ == rollingModelType::epsd;
     std::vector<std::pair<std::pair<particleId, particleId>, contactSprings>> old;
+    old.reserve(pairs_.size() + pendingPairs_.size());
+    bool increasing = true;
     for (std::size_t s = 0; s < pairs_.size(); ++s)
     {
         if (!pairs_[s].hasHist) continue;
@@ -78,11 +80,17 @@ void Foam::dem::demSystem::rebuild()
         c.t = pairHist_[s];
         c.r = rollHist ? pairRoll_[s] : vec3::Zero();
         c.has = 3;
+        increasing = increasing && (old.empty() || old.back().first < pairKeys_[s]);
         old.emplace_back(pairKeys_[s], c);
     }
-    for (const auto& pp : pendingPairs_) old.push_back(pp);
-    pendingPairs_.clear();
-    mergeSprings(old);
+    // the ordered list (deterministicSum) is already sorted with one entry
+    // per key, which the merge would leave as it is
+    if (!increasing || !pendingPairs_.empty())
+    {
+        for (const auto& pp : pendingPairs_) old.push_back(pp);
+        pendingPairs_.clear();
+        mergeSprings(old);
+    }
 
     search_.build(P, skin_, settings_.periodic, pairs_, settings_.deterministicSum);
     const std::size_t np = pairs_.size();
@@ -90,22 +98,34 @@ void Foam::dem::demSystem::rebuild()
     pairHist_.resize(np);
     pairRoll_.assign(rollHist ? np : 0, vec3::Zero());
     pairConst_.resize(np);
+    // the new list's keys increase too when it is ordered: a cursor that only
+    // moves forward finds them, else a binary search
+    std::size_t cursor = 0;
     for (std::size_t s = 0; s < np; ++s)
     {
         // the pair loop's expressions, evaluated once per build: the same bits
         const std::uint32_t a = pairs_[s].a, b = pairs_[s].b;
         pairConst_[s].mEff = P.mass[a]*P.mass[b]/(P.mass[a] + P.mass[b]);
         pairConst_[s].rEff = P.radius[a]*P.radius[b]/(P.radius[a] + P.radius[b]);
-        const std::pair<particleId, particleId> key(P.id[pairs_[s].a], P.id[pairs_[s].b]);
+        const std::pair<particleId, particleId> key(P.id[a], P.id[b]);
+        const bool forward = s == 0 || pairKeys_[s - 1] < key;
         pairKeys_[s] = key;
         if (old.empty()) continue;
-        const auto it = std::lower_bound(old.begin(), old.end(), key,
-            [](const auto& u, const std::pair<particleId, particleId>& k) { return u.first < k; });
-        if (it != old.end() && it->first == key)
+        if (forward)
+        {
+            while (cursor < old.size() && old[cursor].first < key) ++cursor;
+        }
+        else
+        {
+            cursor = std::size_t(std::lower_bound(old.begin(), old.end(), key,
+                [](const auto& u, const std::pair<particleId, particleId>& k)
+                { return u.first < k; }) - old.begin());
+        }
+        if (cursor < old.size() && old[cursor].first == key)
         {
             pairs_[s].hasHist = 1;
-            pairHist_[s] = it->second.t;
-            if (rollHist) pairRoll_[s] = it->second.r;
+            pairHist_[s] = old[cursor].second.t;
+            if (rollHist) pairRoll_[s] = old[cursor].second.r;
         }
     }
 

@@ -58,18 +58,21 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
     // In blocks of slots (the partners' data stays in L1 between the passes):
     // pass 1, the distance filter, lists the block's slots in contact without
     // a branch on the (unpredictable) outcome, and an open contact loses its
-    // spring; then the block's contacts go through three short passes,
-    // geometry and kinematics, the law, the scatter in list order. A contact's
-    // whole chain (two roots and a division, then the law's roots) is longer
-    // than the core's reorder window: split, the independent contacts of a
-    // pass overlap. Each value is the same expression as in one pass, so the
-    // same bits.
+    // spring; then the block's contacts go through five short passes: the
+    // normal and overlap; the law's roots and the contact points' velocities;
+    // the springs' rotation into the tangent plane; the law; the scatter in
+    // list order. A contact's whole chain (a root and a division for n, the
+    // law's roots, the spring's division and root, the slider's root and
+    // division) is much longer than the core's reorder window: split, the
+    // independent contacts of a pass overlap. Each value is the same
+    // expression as in one pass, so the same bits.
     constexpr std::size_t block = 256;
     if (touching_.size() < block) touching_.resize(block);
     std::uint32_t* __restrict touching = touching_.data();
     // per contact of the block: normal, overlap, relative velocities (mid-step,
-    // end of step), then force, n x Ft and the rolling torque
-    vec3 nB[block], vrelB[block], vdB[block], FB[block], tnB[block];
+    // end of step), the advanced spring, then force, n x Ft and the rolling
+    // torque
+    vec3 nB[block], vrelB[block], vdB[block], hB[block], FB[block], tnB[block];
     vec3 MB[Roll::active ? block : 1];
     double deltaB[block];
     typename Model::prelude preB[block];
@@ -118,13 +121,29 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
             const double delta = R - dist;
             nB[j] = n;
             deltaB[j] = delta;
-            const pairConstants& q = pc[touching[j]];
-            preB[j] = Model::prepare(delta, q.mEff, q.rEff);
-            vrelB[j] = v[a] - v[b] - (r[a]*w[a] + r[b]*w[b]).cross(n);
-            vdB[j] = ve[a] - ve[b] - (r[a]*we[a] + r[b]*we[b]).cross(n);
             // the partner's sums, written by the scatter pass below
             __builtin_prefetch(f + b, 1);
             __builtin_prefetch(t + b, 1);
+        }
+        // the law's roots of the overlap, and the contact points' velocities
+        for (std::size_t j = 0; j < nc; ++j)
+        {
+            const demPairSlot& s = slots[touching[j]];
+            const std::uint32_t a = s.a, b = s.b;
+            const vec3& n = nB[j];
+            const pairConstants& q = pc[touching[j]];
+            preB[j] = Model::prepare(deltaB[j], q.mEff, q.rEff);
+            vrelB[j] = v[a] - v[b] - (r[a]*w[a] + r[b]*w[b]).cross(n);
+            vdB[j] = ve[a] - ve[b] - (r[a]*we[a] + r[b]*we[b]).cross(n);
+        }
+        // the springs' step (rotation into the tangent plane: a division and
+        // a root before the law's own)
+        for (std::size_t j = 0; j < nc; ++j)
+        {
+            const std::size_t k = touching[j];
+            vec3 h = slots[k].hasHist ? hist[k] : vec3::Zero();
+            advanceSpring(h, nB[j], tangentialPart(vrelB[j], nB[j]), dtHist);
+            hB[j] = h;
         }
         // the law, the rolling torque, the springs and the records
         for (std::size_t j = 0; j < nc; ++j)
@@ -136,10 +155,8 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
             const double delta = deltaB[j];
             const pairParams& pp = table[std::size_t(sp[a])*nS + std::size_t(sp[b])];
             const double rEff = pc[k].rEff;
-            vec3 h = s.hasHist ? hist[k] : vec3::Zero();
-            const contactForce c
-                = Model::evaluate(pp, preB[j], delta, n, vrelB[j], vdB[j], dtHist, h);
-            hist[k] = h;
+            const contactForce c = Model::evaluateAdvanced(pp, preB[j], delta, n, vdB[j], hB[j]);
+            hist[k] = hB[j];
             FB[j] = c.F;
             tnB[j] = n.cross(c.Ft);
             vec3 M = vec3::Zero();
