@@ -85,7 +85,9 @@ void compare(bool periodic)
 std::map<particleId, std::array<double, 9>> runScene
 (
     const std::vector<std::size_t>& insertOrder, double skin,
-    int nSteps, bool reorderMidway, int reorderInterval = 0, bool deterministic = true
+    int nSteps, bool reorderMidway, int reorderInterval = 0, bool deterministic = true,
+    std::map<std::pair<particleId, particleId>, vec3>* springs = nullptr,
+    long* rebuilds = nullptr
 )
 {
     demSpeciesTable t;
@@ -136,6 +138,18 @@ std::map<particleId, std::array<double, 9>> runScene
     }
     std::map<particleId, std::array<double, 9>> out;
     const auto& P = sys.particles();
+    if (springs)
+    {
+        // every pair's tangential spring (zero: none)
+        for (std::size_t i = 0; i < P.size(); ++i)
+            for (std::size_t j = 0; j < P.size(); ++j)
+            {
+                if (P.id[i] >= P.id[j]) continue;
+                const vec3 h = sys.pairHistory(P.id[i], P.id[j]);
+                if (h.squaredNorm() > 0) (*springs)[{P.id[i], P.id[j]}] = h;
+            }
+    }
+    if (rebuilds) *rebuilds = long(sys.nRebuilds());
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         out[P.id[i]] = {{P.x[i][0], P.x[i][1], P.x[i][2], P.v[i][0], P.v[i][1], P.v[i][2],
@@ -215,6 +229,42 @@ TEST(DemNeighbourSearch, ScatterModeAgreesWithDeterministicSum)
             EXPECT_NEAR(kv.second[q], b.at(kv.first)[q], 1e-12);
         }
     }
+}
+
+TEST(DemNeighbourSearch, SpringsSurviveRebuildsInBothListOrders)
+{
+    // The rebuild finds the old springs by a forward walk when the list is
+    // ordered by (id_a, id_b) and by a search when it is not (scatter mode,
+    // reversed storage): with a tiny skin (a rebuild every few steps) both
+    // keep every spring of the sheared bed, so the springs agree to round-off
+    std::vector<std::size_t> fwd(72), rev(72);
+    for (std::size_t i = 0; i < 72; ++i)
+    {
+        fwd[i] = i;
+        rev[i] = 71 - i;
+    }
+    std::map<std::pair<particleId, particleId>, vec3> ordered, scatter;
+    long nOrdered = 0, nScatter = 0;
+    // 60 steps: the bed still holds about 40 springs (the particles fly
+    // apart later), with a rebuild at every step
+    runScene(fwd, 1e-6, 60, false, 0, true, &ordered, &nOrdered);
+    runScene(rev, 1e-6, 60, false, 0, false, &scatter, &nScatter);
+    EXPECT_GT(nOrdered, 50);
+    EXPECT_GT(nScatter, 50);
+    ASSERT_GT(ordered.size(), 20u);
+    EXPECT_EQ(ordered.size(), scatter.size());
+    double largest = 0;
+    for (const auto& kv : ordered)
+    {
+        largest = std::max(largest, kv.second.norm());
+        const auto it = scatter.find(kv.first);
+        ASSERT_TRUE(it != scatter.end()) << "spring " << kv.first.first << "-"
+            << kv.first.second << " lost in scatter mode";
+        EXPECT_LT((it->second - kv.second).norm(), 1e-9*kv.second.norm() + 1e-18);
+    }
+    // springs that grew over many steps: one lost at a rebuild would hold a
+    // single step's displacement (|v_t| dt < 1e-6 m here)
+    EXPECT_GT(largest, 5e-6);
 }
 
 TEST(DemNeighbourSearch, BitwiseIndependentOfSkin)
