@@ -128,13 +128,21 @@ def mark_prepared(case, spec):
         f.write(repr(sorted(spec.items())))
 
 
+def reuse_prepared(case, spec, name):
+    """True if the case is reused: then the decompositions of the earlier timed runs are
+    removed (run_scene makes them anew)."""
+    if not prepared(case, spec):
+        return False
+    print("  %s: the case an earlier run prepared is reused" % name, flush=True)
+    for p in os.listdir(case):
+        if p.startswith("np") and ".processor" in p:
+            shutil.rmtree(os.path.join(case, p))
+    return True
+
+
 def prepare_drum(work, name, spec):
     case = os.path.join(work, name)
-    if prepared(case, spec):
-        print("  %s: settled case of an earlier run reused" % name, flush=True)
-        for p in os.listdir(case):
-            if p.startswith("np") and ".processor" in p:
-                shutil.rmtree(os.path.join(case, p))
+    if reuse_prepared(case, spec, name):
         return case, "demParticleFoam", (1, 1)
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(os.path.join(DRUM, "H-N3A3"), case,
@@ -190,11 +198,7 @@ def prepare_pipe(work, spec):
     src = os.path.join(ROOT, "tutorials", "oscillatingPipe")
     case = os.path.join(work, "pipe")
     split = (1, 1) if PIPE_SPLIT == "axial" else (2, 1)
-    if prepared(case, spec):
-        print("  pipe: prepared case of an earlier run reused", flush=True)
-        for p in os.listdir(case):
-            if p.startswith("np") and ".processor" in p:
-                shutil.rmtree(os.path.join(case, p))
+    if reuse_prepared(case, spec, "pipe"):
         return case, "demPimpleFoam", split
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(src, case, ignore=shutil.ignore_patterns(
