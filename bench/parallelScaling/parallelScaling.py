@@ -52,7 +52,8 @@ DRUM = os.path.join(ROOT, "tutorials", "rotatingCylinder")
 SCENES = {
     "drum300": dict(d=None, n=None, settle=0.5, end=1.3),
     "drum20k": dict(d=1.5e-3, n=20000, settle=0.12, end=0.125, rotate=0.1),
-    "drum200k": dict(d=0.7e-3, n=200000, settle=0.1, end=0.1005, rotate=0.08),
+    # one fluid step (deltaT 0.001): 2,300 DEM steps of 200,000 particles
+    "drum200k": dict(d=0.7e-3, n=200000, settle=0.1, end=0.101, rotate=0.08),
     # 50 fluid steps, ending at a write time (writeInterval 0.1) so that the solver prints
     # its DEM time, exchange share and balance; shorter, the start-up of mpirun weighs more
     "pipe": dict(settle=0.4, end=0.5),
@@ -114,18 +115,32 @@ def write_decomposition(case, n, nprocs):
 PREPARED = ".demBenchPrepared"
 
 
+def preparation(spec):
+    """What the prepared state depends on: the scene without its window's end"""
+    return repr(sorted((k, v) for k, v in spec.items() if k != "end"))
+
+
 def prepared(case, spec):
     """A case that an earlier run with the same --keep folder prepared for this scene (the
     marker holds the scene's parameters, so a changed scene is prepared anew)."""
     try:
-        return open(os.path.join(case, PREPARED)).read() == repr(sorted(spec.items()))
+        return open(os.path.join(case, PREPARED)).read() == preparation(spec)
     except OSError:
         return False
 
 
 def mark_prepared(case, spec):
     with open(os.path.join(case, PREPARED), "w") as f:
-        f.write(repr(sorted(spec.items())))
+        f.write(preparation(spec))
+
+
+def set_window(case, spec):
+    """The timed window: from the settled state to the scene's end, written at its end"""
+    cd = os.path.join(case, "system", "controlDict")
+    set_entry(cd, "endTime", spec["end"])
+    set_entry(cd, "writeInterval", spec["end"] - spec["settle"])
+    set_entry(cd, "startFrom", "startTime")
+    set_entry(cd, "startTime", spec["settle"])
 
 
 def reuse_prepared(case, spec, name):
@@ -143,6 +158,7 @@ def reuse_prepared(case, spec, name):
 def prepare_drum(work, name, spec):
     case = os.path.join(work, name)
     if reuse_prepared(case, spec, name):
+        set_window(case, spec)
         return case, "demParticleFoam", (1, 1)
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(os.path.join(DRUM, "H-N3A3"), case,
@@ -186,12 +202,18 @@ def prepare_drum(work, name, spec):
     else:
         print("  %s: settling to t = %g s (serial) ..." % (name, spec["settle"]), flush=True)
         sh(["demParticleFoam"], case, "log.settle")
-    set_entry(cd, "endTime", spec["end"])
-    set_entry(cd, "writeInterval", spec["end"] - spec["settle"])
-    set_entry(cd, "startFrom", "startTime")
-    set_entry(cd, "startTime", spec["settle"])
+    set_window(case, spec)
     mark_prepared(case, spec)
     return case, "demParticleFoam", (1, 1)
+
+
+def set_pipe_window(case, spec):
+    """The pipe's timed window (its controlDict takes endTime from system/endTime)"""
+    cd = os.path.join(case, "system", "controlDict")
+    with open(os.path.join(case, "system", "endTime"), "w") as f:
+        f.write("endTime %g;\n" % spec["end"])
+    set_entry(cd, "startFrom", "startTime")
+    set_entry(cd, "startTime", spec["settle"])
 
 
 def prepare_pipe(work, spec):
@@ -199,6 +221,7 @@ def prepare_pipe(work, spec):
     case = os.path.join(work, "pipe")
     split = (1, 1) if PIPE_SPLIT == "axial" else (2, 1)
     if reuse_prepared(case, spec, "pipe"):
+        set_pipe_window(case, spec)
         return case, "demPimpleFoam", split
     shutil.rmtree(case, ignore_errors=True)
     shutil.copytree(src, case, ignore=shutil.ignore_patterns(
@@ -218,11 +241,7 @@ def prepare_pipe(work, spec):
         raise SystemExit("pipe Allrun failed: %s/log.Allrun" % case)
     with open(os.path.join(case, "constant", "demCloudProperties"), "a") as f:
         f.write("\n#remove graphics\n")
-    cd = os.path.join(case, "system", "controlDict")
-    with open(os.path.join(case, "system", "endTime"), "w") as f:
-        f.write("endTime %g;\n" % spec["end"])
-    set_entry(cd, "startFrom", "startTime")
-    set_entry(cd, "startTime", spec["settle"])
+    set_pipe_window(case, spec)
     for t in os.listdir(case):
         if re.match(r"^[0-9.e-]+$", t) and float(t) > spec["settle"] + 1e-9:
             shutil.rmtree(os.path.join(case, t))
