@@ -25,6 +25,10 @@ Usage
         [-model hertzMindlin|linearSpringDashpot] [-liggghts DIR] [-facets F]
         [-reorder n]   (Morton reordering of the storage every n list builds,
                         default 0: never)
+        [-ids lattice|shuffled]   (ids in fill order, or shuffled as in a
+                        bed that has mixed: the same scene, partners spread
+                        over memory; the storage is then in id order)
+        [-prefetchFrom n]   (the kernel's prefetchMinParticles)
 \*---------------------------------------------------------------------------*/
 #include "demSystem.H"
 
@@ -127,6 +131,8 @@ int main(int argc, char** argv)
     long N = 300, steps = 2000, warmup = 2000;
     int facets = 0;
     int reorder = 0;
+    std::string ids = "lattice";
+    long prefetchFrom = -1;
     std::string wall = "cylinder", model = "hertzMindlin", ligDir;
     for (int i = 1; i + 1 < argc; i += 2)
     {
@@ -139,6 +145,8 @@ int main(int argc, char** argv)
         else if (k == "-liggghts") ligDir = v;
         else if (k == "-facets") facets = std::atoi(v.c_str());
         else if (k == "-reorder") reorder = std::atoi(v.c_str());
+        else if (k == "-ids") ids = v;
+        else if (k == "-prefetchFrom") prefetchFrom = std::atol(v.c_str());
         else
         {
             std::fprintf(stderr, "unknown option %s\n", k.c_str());
@@ -177,6 +185,7 @@ int main(int argc, char** argv)
     set.gravity = vec3(0, 0, -9.81);
     set.skinFactor = 0.1;
     set.reorderInterval = reorder;
+    if (prefetchFrom >= 0) set.prefetchMinParticles = std::size_t(prefetchFrom);
     set.deterministicSum = std::getenv("DEM_SCATTER") == nullptr;
     demSystem sys(t, set);
     demWallMotion rot;
@@ -224,12 +233,31 @@ int main(int argc, char** argv)
         seed = seed*6364136223846793005ull + 1442695040888963407ull;
         return double(seed >> 11)/double(1ull << 53) - 0.5;
     };
+    // ids: in lattice order (lowest first, as a fresh fill), or shuffled (a
+    // mixed bed, whose id order no longer follows the positions)
+    std::vector<particleId> idOf(N);
+    for (long i = 0; i < N; ++i) idOf[i] = particleId(i + 1);
+    if (ids == "shuffled")
+    {
+        // a generator of its own: the scene is the lattice one but for the ids
+        std::uint64_t shuffleSeed = 7654321;
+        for (long i = N - 1; i > 0; --i)
+        {
+            shuffleSeed = shuffleSeed*6364136223846793005ull + 1442695040888963407ull;
+            std::swap(idOf[i], idOf[long((shuffleSeed >> 11) % std::uint64_t(i + 1))]);
+        }
+    }
+    if (ids != "lattice" && ids != "shuffled")
+    {
+        std::fprintf(stderr, "-ids %s: expected lattice or shuffled\n", ids.c_str());
+        return 1;
+    }
     std::vector<std::array<double, 6>> init;
     for (long i = 0; i < N; ++i)
     {
         const vec3 v(0.01*rnd(), 0.01*rnd(), 0.01*rnd());
         sites[i] += 2e-4*d*vec3(rnd(), rnd(), rnd());   // break the lattice symmetry
-        sys.addParticle(particleId(i + 1), 0, d, sites[i], v);
+        sys.addParticle(idOf[i], 0, d, sites[i], v);
         init.push_back({{sites[i][0], sites[i][1], sites[i][2], v[0], v[1], v[2]}});
     }
 
@@ -305,6 +333,8 @@ int main(int argc, char** argv)
             << "run " << steps << "\n";
     }
 
+    // storage in id order, as the cloud keeps it
+    if (ids == "shuffled" && reorder == 0) sys.sortById();
     const auto& rep = sys.initialise(dt);
     std::fprintf(stderr, "%s\n", rep.summary().c_str());
     for (long k = 0; k < warmup; ++k) sys.step();

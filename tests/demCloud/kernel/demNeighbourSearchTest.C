@@ -87,7 +87,8 @@ std::map<particleId, std::array<double, 9>> runScene
     const std::vector<std::size_t>& insertOrder, double skin,
     int nSteps, bool reorderMidway, int reorderInterval = 0, bool deterministic = true,
     std::map<std::pair<particleId, particleId>, vec3>* springs = nullptr,
-    long* rebuilds = nullptr
+    long* rebuilds = nullptr,
+    std::size_t prefetchFrom = demSettings().prefetchMinParticles
 )
 {
     demSpeciesTable t;
@@ -101,6 +102,7 @@ std::map<particleId, std::array<double, 9>> runScene
     set.skin = skin;
     set.reorderInterval = reorderInterval;
     set.deterministicSum = deterministic;
+    set.prefetchMinParticles = prefetchFrom;
     set.periodic.periodic = {{true, false, false}};
     set.periodic.lo = vec3::Zero();
     set.periodic.hi = vec3(6*a0, 1, 1);
@@ -265,6 +267,21 @@ TEST(DemNeighbourSearch, SpringsSurviveRebuildsInBothListOrders)
     // springs that grew over many steps: one lost at a rebuild would hold a
     // single step's displacement (|v_t| dt < 1e-6 m here)
     EXPECT_GT(largest, 5e-6);
+}
+
+TEST(DemNeighbourSearch, PrefetchingLeavesTheBitsAsTheyAre)
+{
+    // the pair loop's prefetches (on from prefetchMinParticles, here from 0)
+    // only start loads: the same bits in both list orders
+    std::vector<std::size_t> fwd(72);
+    for (std::size_t i = 0; i < 72; ++i) fwd[i] = i;
+    for (const bool ordered : {true, false})
+    {
+        const auto a = runScene(fwd, 0.0004, 600, false, 0, ordered);
+        const auto b = runScene(fwd, 0.0004, 600, false, 0, ordered, nullptr, nullptr, 0);
+        EXPECT_TRUE(bitwiseEqual(a, b)) << (ordered ? "ordered list" : "scatter mode");
+        EXPECT_GT(std::abs(a.begin()->second[3]), 0.0);
+    }
 }
 
 TEST(DemNeighbourSearch, BitwiseIndependentOfSkin)

@@ -63,6 +63,12 @@ struct demSettings
     //  is sorted by (id_a, id_b) and scattered in list order); false: the
     //  list in storage order (reproducible only for the same storage order)
     bool deterministicSum = true;
+    //- Pair loop: prefetch the partners' data ahead of the walk from this
+    //  many particles (per processor) on: where they no longer fit in the
+    //  caches, a mixed bed's partners lie anywhere in memory (measured in
+    //  docs/performance.md); below, the prefetches only cost instructions.
+    //  No effect on the results
+    std::size_t prefetchMinParticles = 65536;
     demPeriodicBox periodic;
     //- Stability check: the number of contacts whose explicit dashpots and
     //  springs act on one particle at once (1: a single contact; ~6 bounds a

@@ -66,6 +66,10 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
     // division) is much longer than the core's reorder window: split, the
     // independent contacts of a pass overlap. Each value is the same
     // expression as in one pass, so the same bits.
+    // the partners of the slots this far ahead (the filter's loads take
+    // a few slots each; 32 covers a miss to memory)
+    const bool prefetch = P.size() >= settings_.prefetchMinParticles;
+    constexpr std::size_t prefetchAhead = 32;
     constexpr std::size_t block = 256;
     if (touching_.size() < block) touching_.resize(block);
     std::uint32_t* __restrict touching = touching_.data();
@@ -103,6 +107,14 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
             // prefetch: start the loads now (no effect on the arithmetic)
             __builtin_prefetch(pc + k);
             __builtin_prefetch(hist + k);
+            if (prefetch && k + prefetchAhead < np)
+            {
+                // a later slot's partner, for this filter pass
+                const std::uint32_t bn = slots[k + prefetchAhead].b;
+                __builtin_prefetch(x + bn);
+                __builtin_prefetch(r + bn);
+                __builtin_prefetch(sp + bn);
+            }
             s.hasHist &= std::uint8_t(inContact);
             touching[nc] = std::uint32_t(k);
             nc += inContact;
@@ -124,6 +136,14 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
             // the partner's sums, written by the scatter pass below
             __builtin_prefetch(f + b, 1);
             __builtin_prefetch(t + b, 1);
+            if (prefetch)
+            {
+                // and its velocities, read by the next pass
+                __builtin_prefetch(v + b);
+                __builtin_prefetch(w + b);
+                __builtin_prefetch(ve + b);
+                __builtin_prefetch(we + b);
+            }
         }
         // the law's roots of the overlap, and the contact points' velocities
         for (std::size_t j = 0; j < nc; ++j)
