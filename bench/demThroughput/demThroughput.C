@@ -29,6 +29,8 @@ Usage
                         bed that has mixed: the same scene, partners spread
                         over memory; the storage is then in id order)
         [-prefetchFrom n]   (the kernel's prefetchMinParticles)
+        [-orderKeys n]   (spatialSumOrder, new order keys every n steps;
+                        default 0: the id order)
 \*---------------------------------------------------------------------------*/
 #include "demSystem.H"
 
@@ -133,6 +135,7 @@ int main(int argc, char** argv)
     int reorder = 0;
     std::string ids = "lattice";
     long prefetchFrom = -1;
+    long orderKeys = 0;
     std::string wall = "cylinder", model = "hertzMindlin", ligDir;
     for (int i = 1; i + 1 < argc; i += 2)
     {
@@ -147,6 +150,7 @@ int main(int argc, char** argv)
         else if (k == "-reorder") reorder = std::atoi(v.c_str());
         else if (k == "-ids") ids = v;
         else if (k == "-prefetchFrom") prefetchFrom = std::atol(v.c_str());
+        else if (k == "-orderKeys") orderKeys = std::atol(v.c_str());
         else
         {
             std::fprintf(stderr, "unknown option %s\n", k.c_str());
@@ -186,6 +190,7 @@ int main(int argc, char** argv)
     set.skinFactor = 0.1;
     set.reorderInterval = reorder;
     if (prefetchFrom >= 0) set.prefetchMinParticles = std::size_t(prefetchFrom);
+    set.spatialSumOrder = orderKeys > 0;
     set.deterministicSum = std::getenv("DEM_SCATTER") == nullptr;
     demSystem sys(t, set);
     demWallMotion rot;
@@ -335,16 +340,26 @@ int main(int argc, char** argv)
 
     // storage in id order, as the cloud keeps it
     if (ids == "shuffled" && reorder == 0) sys.sortById();
+    // spatial sum order: new keys every orderKeys steps (counted from the
+    // start, as a solver would from its time index)
+    long nStep = 0;
+    const auto step = [&]()
+    {
+        if (orderKeys > 0 && nStep % orderKeys == 0) sys.setOrderKeys();
+        sys.step();
+        ++nStep;
+    };
+    if (orderKeys > 0) sys.setOrderKeys();
     const auto& rep = sys.initialise(dt);
     std::fprintf(stderr, "%s\n", rep.summary().c_str());
-    for (long k = 0; k < warmup; ++k) sys.step();
+    for (long k = 0; k < warmup; ++k) step();
     double cSum = 0, wSum = 0;
     long cN = 0;
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = cpuSeconds();
     for (long k = 0; k < steps; ++k)
     {
-        sys.step();
+        step();
         if (k % 100 == 0)
         {
             cSum += double(sys.nContacts());

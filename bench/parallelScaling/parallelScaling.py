@@ -29,7 +29,7 @@ every parallel run wait for descheduled ranks at each DEM step and the figures m
 
 Usage (repository root):  . etc/bashrc && python3 bench/parallelScaling/parallelScaling.py
     [--scenes drum300 drum20k pipe] [--repeat 3] [--ranks 1 2] [--no-liggghts]
-    [--realtime] [--keep DIR [--prepare-only]]
+    [--realtime] [--keep DIR [--prepare-only]] [--sum-order spatial|id]
 
 With --keep DIR a scene prepared there by an earlier run (same parameters) is reused, so the
 hour of settling of drum200k can run at any time (--prepare-only, e.g. under nice while the
@@ -367,6 +367,9 @@ def main():
                     help="prepare (settle) the scenes in the --keep folder and stop; a later run "
                          "with the same --keep reuses them")
     ap.add_argument("--realtime", action="store_true", help="SCHED_FIFO timed runs (root)")
+    ap.add_argument("--sum-order", choices=["spatial", "id"], default="spatial",
+                    help="the pair sums' order in the timed runs (spatialSumOrder yes, the "
+                         "default, or no: the id order)")
     ap.add_argument("--pipe-split", choices=["axial", "vertical"], default="axial",
                     help="the pipe's decomposition: slabs along the axis (the tutorial's) or "
                          "the vertical plane through it")
@@ -395,6 +398,8 @@ def main():
             case, solver, split = prepare_drum(work, name, spec)
         if a.prepare_only:
             continue
+        set_entry(os.path.join(case, "constant", "demCloudProperties"), "spatialSumOrder",
+                  "yes" if a.sum_order == "spatial" else "no")
         times, dem, info = run_scene(case, solver, split, spec["settle"], ranks, a.repeat)
         percore[name] = info.pop("serialByCore")
         base = min(times[1])
@@ -434,8 +439,8 @@ def main():
           "above are against the fastest serial run on any core): " + "; ".join(
               "%s %s" % (n, ", ".join("core %d %.2f s" % (c, t) for c, t in sorted(pc.items())))
               for n, pc in percore.items()))
-    print("Machine: %d cores (%s)%s; windows: %s" % (cores, cpu_name(),
-          ", timed runs SCHED_FIFO (--realtime)" if REALTIME else "", ", ".join(
+    print("Machine: %d cores (%s)%s; pair sums in the %s order; windows: %s" % (cores, cpu_name(),
+          ", timed runs SCHED_FIFO (--realtime)" if REALTIME else "", a.sum_order, ", ".join(
         "%s %g..%g s" % (s, SCENES[s]["settle"], SCENES[s]["end"]) for s in a.scenes))
           + ("; pipe cut %s" % ("in axial slabs" if PIPE_SPLIT == "axial" else
                                 "by the vertical plane through its axis")

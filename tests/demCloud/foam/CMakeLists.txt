@@ -15,10 +15,17 @@ foreach(np 2 4)
     set_tests_properties(demParticleFoam.decomposedEqualsSerial.np${np}
         PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
 endforeach()
+# np2 in the id order with a Morton-reordered serial run, np4 in the spatial order
+set_tests_properties(demParticleFoam.decomposedEqualsSerial.np2 PROPERTIES ENVIRONMENT "DEM_SUM_ORDER=id")
+set_tests_properties(demParticleFoam.decomposedEqualsSerial.np4 PROPERTIES ENVIRONMENT "DEM_SUM_ORDER=spatial")
 add_test(NAME demParticleFoam.restartContinues COMMAND bash "${dir}/cloud/restart.sh")
 set_tests_properties(demParticleFoam.restartContinues PROPERTIES LABELS case TIMEOUT 600)
 add_test(NAME demParticleFoam.restartContinues.np2 COMMAND bash "${dir}/cloud/restart.sh" 2)
 set_tests_properties(demParticleFoam.restartContinues.np2 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
+# the pair sums in the spatial order: the order keys are read back at the restart
+add_test(NAME demParticleFoam.spatialSumRestartContinues COMMAND bash "${dir}/cloud/restart.sh")
+set_tests_properties(demParticleFoam.spatialSumRestartContinues
+    PROPERTIES LABELS case TIMEOUT 600 ENVIRONMENT "DEM_SUM_ORDER=spatial;DEM_ORDER_KEY_INTERVAL=1000")
 add_test(NAME demParticleFoam.periodicRestartContinues COMMAND bash "${dir}/cloud/periodicRestart.sh")
 set_tests_properties(demParticleFoam.periodicRestartContinues PROPERTIES LABELS case TIMEOUT 600)
 add_test(NAME demParticleFoam.periodicRestartContinues.np4 COMMAND bash "${dir}/cloud/periodicRestart.sh" 4)
@@ -70,10 +77,10 @@ set_tests_properties(demProcessorExchange.faultsAreDetected.np2
 add_test(NAME demParticleFoam.rollingDecomposedEqualsSerial.np4
     COMMAND bash "${dir}/parallel/decomposedDEM.sh" 4)
 set_tests_properties(demParticleFoam.rollingDecomposedEqualsSerial.np4
-    PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600 ENVIRONMENT "DEM_ROLLING=epsd;END=0.3;END2=0.3")
+    PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600 ENVIRONMENT "DEM_ROLLING=epsd;END=0.3;END2=0.3;DEM_SUM_ORDER=spatial")
 add_test(NAME demParticleFoam.rollingRestartContinues.np2 COMMAND bash "${dir}/cloud/restart.sh" 2)
 set_tests_properties(demParticleFoam.rollingRestartContinues.np2
-    PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600 ENVIRONMENT "DEM_ROLLING=epsd;END=0.3;END2=0.3")
+    PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600 ENVIRONMENT "DEM_ROLLING=epsd;END=0.3;END2=0.3;DEM_SUM_ORDER=spatial")
 # The progress table of the solver log (one aligned row per write), serial and on 2 processors
 add_test(NAME demParticleFoam.progressTable COMMAND bash "${dir}/cloud/progressTable.sh")
 set_tests_properties(demParticleFoam.progressTable PROPERTIES LABELS case TIMEOUT 300)

@@ -88,7 +88,8 @@ std::map<particleId, std::array<double, 9>> runScene
     int nSteps, bool reorderMidway, int reorderInterval = 0, bool deterministic = true,
     std::map<std::pair<particleId, particleId>, vec3>* springs = nullptr,
     long* rebuilds = nullptr,
-    std::size_t prefetchFrom = demSettings().prefetchMinParticles
+    std::size_t prefetchFrom = demSettings().prefetchMinParticles,
+    int orderKeysEvery = 0
 )
 {
     demSpeciesTable t;
@@ -103,6 +104,7 @@ std::map<particleId, std::array<double, 9>> runScene
     set.reorderInterval = reorderInterval;
     set.deterministicSum = deterministic;
     set.prefetchMinParticles = prefetchFrom;
+    set.spatialSumOrder = orderKeysEvery > 0;
     set.periodic.periodic = {{true, false, false}};
     set.periodic.lo = vec3::Zero();
     set.periodic.hi = vec3(6*a0, 1, 1);
@@ -126,9 +128,11 @@ std::map<particleId, std::array<double, 9>> runScene
         sys.addParticle(particleId(q + 1), int(a[3]), a[3] > 0 ? 0.001 : 0.004,
             vec3(a[0], a[1], a[2]), vec3(a[4], a[5], a[6]));
     }
+    if (orderKeysEvery > 0) sys.setOrderKeys();
     sys.initialise(2e-6);
     for (int s = 0; s < nSteps; ++s)
     {
+        if (orderKeysEvery > 0 && s % orderKeysEvery == 0) sys.setOrderKeys();
         if (reorderMidway && s == nSteps/2)
         {
             std::vector<std::size_t> perm(sys.particles().size());
@@ -282,6 +286,94 @@ TEST(DemNeighbourSearch, PrefetchingLeavesTheBitsAsTheyAre)
         EXPECT_TRUE(bitwiseEqual(a, b)) << (ordered ? "ordered list" : "scatter mode");
         EXPECT_GT(std::abs(a.begin()->second[3]), 0.0);
     }
+}
+
+TEST(DemNeighbourSearch, SpatialSumOrderIndependentOfStorageAndSkin)
+{
+    // new order keys every 50 steps (the storage sorted by them at each
+    // build): the same bits for either insertion order and skin
+    std::vector<std::size_t> fwd(72), rev(72);
+    for (std::size_t i = 0; i < 72; ++i)
+    {
+        fwd[i] = i;
+        rev[i] = 71 - i;
+    }
+    const auto a = runScene(fwd, 0.0004, 1000, false, 0, true, nullptr, nullptr, 65536, 50);
+    const auto b = runScene(rev, 0.0004, 1000, false, 0, true, nullptr, nullptr, 65536, 50);
+    const auto c = runScene(fwd, 0.0001, 1000, true, 0, true, nullptr, nullptr, 65536, 50);
+    const auto d = runScene(rev, 0.002, 1000, false, 0, true, nullptr, nullptr, 0, 50);
+    EXPECT_TRUE(bitwiseEqual(a, b));
+    EXPECT_TRUE(bitwiseEqual(a, c));
+    EXPECT_TRUE(bitwiseEqual(a, d));
+    EXPECT_GT(std::abs(a.begin()->second[3]), 0.0);
+}
+
+TEST(DemNeighbourSearch, SpatialSumOrderKeepsSpringsAndAgreesWithIdOrder)
+{
+    // a rebuild every few steps (tiny skin) and new keys every 7 steps: the
+    // springs found again through the walk keys between new keys and by
+    // (id_a, id_b) after them; pairs and the belt's wall springs agree with
+    // the id order's to round-off (a lost spring would differ by far more)
+    std::vector<std::size_t> fwd(72);
+    for (std::size_t i = 0; i < 72; ++i) fwd[i] = i;
+    std::map<std::pair<particleId, particleId>, vec3> byId, spatial;
+    long nById = 0, nSpatial = 0;
+    const auto a = runScene(fwd, 1e-6, 60, false, 0, true, &byId, &nById);
+    const auto b = runScene(fwd, 1e-6, 60, false, 0, true, &spatial, &nSpatial, 65536, 7);
+    EXPECT_GT(nSpatial, 20);
+    ASSERT_FALSE(byId.empty());
+    double largest = 0;
+    for (const auto& kv : byId)
+    {
+        const auto it = spatial.find(kv.first);
+        ASSERT_TRUE(it != spatial.end())
+            << "spring " << kv.first.first << "-" << kv.first.second << " lost with spatial keys";
+        EXPECT_LE((it->second - kv.second).norm(), 1e-9*kv.second.norm());
+        largest = std::max(largest, kv.second.norm());
+    }
+    EXPECT_EQ(byId.size(), spatial.size());
+    EXPECT_GT(largest, 5e-6);
+    for (const auto& kv : a)
+    {
+        for (int q = 0; q < 9; ++q)
+        {
+            EXPECT_NEAR(kv.second[q], b.at(kv.first)[q], 1e-9*(1 + std::abs(kv.second[q])));
+        }
+    }
+}
+
+TEST(DemNeighbourSearch, SpatialSumOrderSortsTheStorage)
+{
+    demSpeciesTable t;
+    t.addSpecies(glass(0.002));
+    demSettings set;
+    set.spatialSumOrder = true;
+    demSystem sys(t, set);
+    // a 6^3 lattice, ids scattered over it
+    for (int k = 0; k < 216; ++k)
+    {
+        const vec3 x(0.0025*(k % 6) + 0.001, 0.0025*(k/6 % 6) + 0.001, 0.0025*(k/36) + 0.001);
+        sys.addParticle(particleId((k*37) % 216 + 1), 0, 0.002, x);
+    }
+    // the cells of the largest diameter, z slowest: a key per 2 mm cell
+    sys.setOrderKeys();
+    const demParticles& P = sys.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        const std::uint32_t cx = std::uint32_t(std::floor(P.x[i][0]/0.002));
+        const std::uint32_t cz = std::uint32_t(std::floor(P.x[i][2]/0.002));
+        EXPECT_EQ(P.orderKey[i] & 1023u, cx);
+        EXPECT_EQ(P.orderKey[i] >> 20, cz);
+    }
+    sys.initialise(1e-6);
+    for (std::size_t i = 1; i < P.size(); ++i)
+    {
+        EXPECT_TRUE(P.orderKey[i - 1] < P.orderKey[i]
+            || (P.orderKey[i - 1] == P.orderKey[i] && P.id[i - 1] < P.id[i]));
+    }
+    demSettings both = set;
+    both.reorderInterval = 1;
+    EXPECT_THROW(both.validate(), parameterError);
 }
 
 TEST(DemNeighbourSearch, BitwiseIndependentOfSkin)

@@ -4,6 +4,8 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demCloud.H"
+
+#include <algorithm>
 #include "cloud.H"
 #include "OSspecific.H"
 #include "demSpeciesDict.H"
@@ -154,6 +156,14 @@ Foam::dem::demSettings Foam::demCloud::readSettings() const
     s.checkFinite = dict_.getOrDefault<bool>("checkFinite", true);
     // false: faster pair sums, but results then depend on the decomposition
     s.deterministicSum = dict_.getOrDefault<bool>("deterministicSum", true);
+    const label orderKeyInterval = dict_.getOrDefault<label>("orderKeyInterval", 100);
+    if (orderKeyInterval < 1)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Keyword 'orderKeyInterval' = " << orderKeyInterval
+            << " is out of range: allowed range [1, inf) (case time steps between new order"
+            << " keys of the pair sums)" << exit(FatalIOError);
+    }
     if (s.reorderInterval != 0 && Pstream::parRun())
     {
         // the processor exchange keeps per-particle state in storage order
@@ -161,6 +171,25 @@ Foam::dem::demSettings Foam::demCloud::readSettings() const
             << "Keyword 'reorderInterval' = " << s.reorderInterval << " is not supported in "
             << "parallel runs: allowed 0 with -parallel (serial runs: [0, inf))"
             << exit(FatalIOError);
+    }
+    // the pair sums in a spatial order (memory read in order once the bed
+    // has mixed: pays from some 20,000 particles per processor), with new keys
+    // every orderKeyInterval case time steps; off by default (another
+    // summation order: a run differs from the id order's at round-off)
+    s.spatialSumOrder = dict_.getOrDefault<bool>("spatialSumOrder", false);
+    if (s.spatialSumOrder && s.reorderInterval != 0)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Keyword 'spatialSumOrder' = yes with 'reorderInterval' = " << s.reorderInterval
+            << ": both order the particle storage (allowed: spatialSumOrder no, or"
+            << " reorderInterval 0)" << exit(FatalIOError);
+    }
+    if (s.spatialSumOrder && !s.deterministicSum)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Keyword 'spatialSumOrder' = yes with 'deterministicSum' = no: the spatial"
+            << " order is an order of the deterministic sum (allowed: deterministicSum yes,"
+            << " or spatialSumOrder no)" << exit(FatalIOError);
     }
     if (s.reorderInterval < 0)
     {
@@ -217,6 +246,9 @@ void Foam::demCloud::readParticles()
     }
     const demParticleColumns p = readDemCloud(mesh_, cloudName_);
     restartForces_ = returnReduce(p.force.size() == p.size() && p.size() > 0, orOp<bool>());
+    // a run that starts without keys (inserted particles, an older cloud)
+    // takes them from the positions it starts with, everywhere at once
+    keysAtStart_ = !returnReduce(p.orderKey.size() == p.size() && p.size() > 0, orOp<bool>());
     for (label i = 0; i < p.size(); ++i)
     {
         const label s = p.speciesId[i];
@@ -232,6 +264,18 @@ void Foam::demCloud::readParticles()
         (
             id, s, p.d[i], toVec3(p.position[i]), toVec3(p.U[i]), toVec3(p.omega[i])
         );
+        if (p.orderKey.size() == p.size())
+        {
+            // a key of 30 bits (three times 10) fits a label
+            if (p.orderKey[i] < 0 || p.orderKey[i] >= (label(1) << 30))
+            {
+                FatalErrorInFunction
+                    << "Particle origId " << p.origId[i] << " of cloud " << cloudName_
+                    << " has orderKey " << p.orderKey[i] << " (allowed range [0, 2^30))"
+                    << exit(FatalError);
+            }
+            system_->particles().orderKey[k] = std::uint32_t(p.orderKey[i]);
+        }
         if (p.force.size() == p.size())
         {
             system_->particles().f[k] = toVec3(p.force[i]);
@@ -278,6 +322,8 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
     nextSnapshot_(GREAT),
     graphics_(),
     restartForces_(false),
+    orderKeyInterval_(dict_.getOrDefault<label>("orderKeyInterval", 100)),
+    keysAtStart_(false),
     clock_(),
     wallTime_(0),
     simulatedSinceStart_(0),
@@ -294,6 +340,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
             "skinFactor", "fluidDensity", "fluidStepMultiple", "characteristicVelocity",
             "coordinationNumber", "periodic", "haloWidth", "checkParticlesEveryStep",
             "skin", "maxInitialOverlap", "reorderInterval", "checkFinite", "deterministicSum",
+            "spatialSumOrder", "orderKeyInterval",
             "tangentialDamping", "clipNormalForce", "rollingModel", "rollingDampingRatio",
             "wallPairRule", "wallPairs", "contactOutput", "snapshots", "graphics",
             "species", "wallMaterials", "walls", "insertion", "injection", "coupling"
@@ -557,6 +604,18 @@ void Foam::demCloud::evolve()
     );
     const bool recordContacts = contactOutput_ && mesh_.time().writeTime();
     if (recordContacts) system_->setContactRecording(true, contactOutputIds_);
+    // new order keys of the pair sums every orderKeyInterval steps of the
+    // case: the time index is the same on every processor and in a run
+    // restarted from any written time (the keys between are read back)
+    if
+    (
+        system_->settings().spatialSumOrder
+     && (keysAtStart_ || mesh_.time().timeIndex() % orderKeyInterval_ == 0)
+    )
+    {
+        system_->setOrderKeys();
+        keysAtStart_ = false;
+    }
     try
     {
         system_->advance(deltaT);
@@ -660,6 +719,10 @@ Foam::demParticleColumns Foam::demCloud::columns(bool withState) const
     const auto& P = system_->particles();
     std::vector<std::vector<dem::historyRecord>> histories;
     if (withState) system_->historyByParticle(histories);
+    // in storage order: a restart reads the particles back in the order of the
+    // run it continues (the fluid coupling's sums over particles follow it);
+    // with spatialSumOrder that order follows the space, so that the files'
+    // order changes between writes (match particles by origProcId, origId)
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         if (P.ghost[i]) continue;
@@ -690,6 +753,7 @@ Foam::demParticleColumns Foam::demCloud::columns(bool withState) const
         c.history.append(values);
         c.force.append(toVector(P.f[i]));
         c.torque.append(toVector(P.torque[i]));
+        if (system_->settings().spatialSumOrder) c.orderKey.append(label(P.orderKey[i]));
     }
     return c;
 }

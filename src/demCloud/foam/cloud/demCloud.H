@@ -124,6 +124,12 @@ class demCloud
         //- Read forces of the last evaluation with the particles (restart)
         bool restartForces_;
 
+        //- Case time steps between new order keys of the pair sums
+        //  (spatialSumOrder), and whether the first step sets them (the
+        //  particles were read without keys)
+        label orderKeyInterval_;
+        bool keysAtStart_;
+
         //- Migration and halo exchange (parallel runs only)
         std::unique_ptr<demProcessorExchange> exchange_;
 

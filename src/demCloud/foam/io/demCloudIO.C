@@ -43,6 +43,7 @@ void Foam::demParticleColumns::clear()
     history.clear();
     force.clear();
     torque.clear();
+    orderKey.clear();
 }
 
 
@@ -102,6 +103,19 @@ void Foam::writeDemCloud
         }
         f.write(particles.size() > 0);
         t.write(particles.size() > 0);
+    }
+
+    // Order keys of the pair sums (restart)
+    label anyKey = particles.orderKey.size() == particles.size() && particles.size() ? 1 : 0;
+    reduce(anyKey, maxOp<label>());
+    if (anyKey)
+    {
+        IOField<label> k(cloud.fieldIOobject("orderKey", IOobject::NO_READ), particles.size());
+        if (particles.orderKey.size() == particles.size())
+        {
+            forAll(k, i) k[i] = particles.orderKey[i];
+        }
+        k.write(particles.size() > 0);
     }
 
     // Contact history: one list per particle, in the cloud's order
@@ -180,6 +194,22 @@ Foam::demParticleColumns Foam::readDemCloud
         }
         particles.force.append(f);
         particles.torque.append(t);
+    }
+
+    // Order keys of the pair sums, if written
+    IOobject kIO(cloud.fieldIOobject("orderKey", IOobject::MUST_READ));
+    label hasK = kIO.typeHeaderOk<IOField<label>>(true) ? 1 : 0;
+    reduce(hasK, maxOp<label>());
+    if (hasK)
+    {
+        IOField<label> k(kIO, valid);
+        if (k.size() != cloud.size())
+        {
+            FatalErrorInFunction
+                << k.objectPath() << ": orderKey has " << k.size()
+                << " entries for " << cloud.size() << " particles" << exit(FatalError);
+        }
+        particles.orderKey.append(k);
     }
 
     // Contact history, if the cloud has it

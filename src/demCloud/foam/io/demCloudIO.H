@@ -45,6 +45,10 @@ struct demParticleColumns
     DynamicList<vector> force;
     DynamicList<vector> torque;
 
+    //- The pair sums' order keys (optional, see demSystem::setOrderKeys): a
+    //  restart sums in the order of the run it continues
+    DynamicList<label> orderKey;
+
     label size() const { return position.size(); }
 
     void append

@@ -69,6 +69,7 @@ std::vector<byteBuffer> exchangeBuffers
 struct particleState
 {
     dem::particleId id;
+    std::uint32_t orderKey;
     std::int32_t species;
     double radius;
     double dragCoeff, rotDragCoeff;
@@ -78,7 +79,7 @@ struct particleState
     {
         return
         {
-            P.id[i], P.species[i], P.radius[i], P.dragCoeff[i], P.rotDragCoeff[i],
+            P.id[i], P.orderKey[i], P.species[i], P.radius[i], P.dragCoeff[i], P.rotDragCoeff[i],
             P.x[i], P.v[i], P.omega[i], P.f[i], P.torque[i],
             P.fExt[i], P.tExt[i], P.uFluid[i], P.dragImpulse[i], P.omegaFluid[i]
         };
@@ -86,7 +87,7 @@ struct particleState
 
     void put(byteBuffer& b) const
     {
-        b.put(id); b.put(species); b.put(radius); b.put(dragCoeff); b.put(rotDragCoeff);
+        b.put(id); b.put(orderKey); b.put(species); b.put(radius); b.put(dragCoeff); b.put(rotDragCoeff);
         for
         (
             const dem::vec3* v
@@ -101,6 +102,7 @@ struct particleState
     {
         particleState s;
         s.id = b.get<dem::particleId>();
+        s.orderKey = b.get<std::uint32_t>();
         s.species = b.get<std::int32_t>();
         s.radius = b.get<double>();
         s.dragCoeff = b.get<double>();
@@ -122,6 +124,7 @@ struct particleState
         const std::size_t i =
             s.addParticle(id, species, 2*radius, x, v, omega, ghost);
         dem::demParticles& P = s.particles();
+        P.orderKey[i] = orderKey;
         P.f[i] = f;
         P.torque[i] = torque;
         P.fExt[i] = fExt;
@@ -790,6 +793,9 @@ void Foam::demProcessorExchange::rebuild(dem::demSystem& s)
     stateReceived_ = false;
     label nLeft = 0, nAdopted = 0;
     migrate(s, nLeft, nAdopted);     // also removes the old ghosts
+    // the own particles in the pair sums' order, before the ghosts and their
+    // routes are made (they refer to storage indices)
+    if (s.settings().spatialSumOrder) s.sortByOrderKey();
     buildGhosts(s);
     routedSize_ = label(s.particles().size());
     s.markModified();

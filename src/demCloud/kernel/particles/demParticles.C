@@ -33,6 +33,7 @@ std::size_t Foam::dem::demParticles::add
     inertia.push_back(0.4*m*r*r);
     species.push_back(speciesIndex);
     id.push_back(pid);
+    orderKey.push_back(0);
     ghost.push_back(isGhost ? 1 : 0);
     return x.size() - 1;
 }
@@ -61,7 +62,7 @@ void Foam::dem::demParticles::remove(std::size_t i)
     moveLast(torque, i); moveLast(fExt, i); moveLast(tExt, i);
     moveLast(dragCoeff, i); moveLast(uFluid, i); moveLast(dragImpulse, i); moveLast(rotDragCoeff, i); moveLast(omegaFluid, i);
     moveLast(radius, i); moveLast(mass, i); moveLast(inertia, i);
-    moveLast(species, i); moveLast(id, i); moveLast(ghost, i);
+    moveLast(species, i); moveLast(id, i); moveLast(orderKey, i); moveLast(ghost, i);
 }
 
 void Foam::dem::demParticles::clearGhosts()
@@ -78,7 +79,7 @@ void Foam::dem::demParticles::reorder(const std::vector<std::size_t>& perm)
     permute(torque, perm); permute(fExt, perm); permute(tExt, perm);
     permute(dragCoeff, perm); permute(uFluid, perm); permute(dragImpulse, perm); permute(rotDragCoeff, perm); permute(omegaFluid, perm);
     permute(radius, perm); permute(mass, perm); permute(inertia, perm);
-    permute(species, perm); permute(id, perm); permute(ghost, perm);
+    permute(species, perm); permute(id, perm); permute(orderKey, perm); permute(ghost, perm);
 }
 
 std::size_t Foam::dem::demParticles::memoryBytes() const
@@ -87,6 +88,7 @@ std::size_t Foam::dem::demParticles::memoryBytes() const
         + 5*radius.capacity()*sizeof(double)
         + species.capacity()*sizeof(int)
         + id.capacity()*sizeof(particleId)
+        + orderKey.capacity()*sizeof(std::uint32_t)
         + ghost.capacity();
 }
 
@@ -94,5 +96,5 @@ void Foam::dem::demParticles::clear()
 {
     x.clear(); v.clear(); omega.clear(); f.clear(); torque.clear();
     fExt.clear(); tExt.clear(); dragCoeff.clear(); uFluid.clear(); dragImpulse.clear(); rotDragCoeff.clear(); omegaFluid.clear(); radius.clear(); mass.clear(); inertia.clear();
-    species.clear(); id.clear(); ghost.clear();
+    species.clear(); id.clear(); orderKey.clear(); ghost.clear();
 }

@@ -49,6 +49,10 @@ public:
     std::vector<double> inertia;  //!< 2/5 m r^2
     std::vector<int> species;
     std::vector<particleId> id;
+    //- The pair sums' order: each particle adds its contacts in increasing
+    //  (orderKey, id) of the partner (all 0: in increasing id). A spatial key
+    //  that moves with the particle (see demSystem::setOrderKeys)
+    std::vector<std::uint32_t> orderKey;
     std::vector<unsigned char> ghost;
 
     std::size_t size() const { return x.size(); }

@@ -21,18 +21,23 @@ void Foam::dem::demNeighbourSearch::build
     const std::size_t N = p.size();
     pairs.clear();
 
-    // storage indices ordered by stable id
+    // storage indices ordered by (order key, stable id): the sums' order
+    const std::uint32_t* __restrict key = p.orderKey.data();
+    const particleId* __restrict pid = p.id.data();
+    const auto before = [key, pid](std::uint32_t i, std::uint32_t j)
+    {
+        return key[i] < key[j] || (key[i] == key[j] && pid[i] < pid[j]);
+    };
     idOrder_.resize(N);
     std::iota(idOrder_.begin(), idOrder_.end(), 0u);
     bool sorted = true;
-    for (std::size_t i = 1; i < N && sorted; ++i)
+    for (std::uint32_t i = 1; i < N && sorted; ++i)
     {
-        sorted = p.id[i - 1] < p.id[i];
+        sorted = before(i - 1, i);
     }
     if (!sorted)
     {
-        std::sort(idOrder_.begin(), idOrder_.end(),
-            [&](std::uint32_t i, std::uint32_t j) { return p.id[i] < p.id[j]; });
+        std::sort(idOrder_.begin(), idOrder_.end(), before);
     }
     if (N == 0) return;
 
@@ -117,13 +122,16 @@ void Foam::dem::demNeighbourSearch::build
 
     const vec3 Lp = box.length();
     pairs.reserve(std::size_t(7)*N);
-    // a in increasing id (ordered; the storage order if that is sorted) or
-    // in storage order; the pair is stored with a = the lower stable id
+    // o (the row's particle) in increasing (key, id) (ordered; the storage
+    // order if that is sorted) or in storage order, with the partners that
+    // come after it; the pair is stored with a = the lower stable id (the
+    // contact's orientation does not depend on the keys)
     for (std::uint32_t k = 0; k < N; ++k)
     {
         const std::uint32_t a = ordered ? idOrder_[k] : k;
         const std::size_t first = pairs.size();
         const particleId ida = p.id[a];
+        const std::uint32_t keya = key[a];
         const vec3& xa = p.x[a];
         const double ra = p.radius[a];
         const bool ga = p.ghost[a] != 0;
@@ -151,16 +159,18 @@ void Foam::dem::demNeighbourSearch::build
             for (std::uint32_t m = cellStart_[ci]; m < cellStart_[ci + 1]; ++m)
             {
                 const std::uint32_t b = cellParticles_[m];
-                if (p.id[b] <= ida) continue;
+                if (key[b] < keya || (key[b] == keya && p.id[b] <= ida)) continue;
                 if (ga && p.ghost[b]) continue;
                 const double R = ra + p.radius[b] + skin;
                 const vec3 dd = xa - p.x[b] - shift;
                 if (dd.squaredNorm() < R*R)
                 {
                     demPairSlot sl;
-                    sl.a = a;
-                    sl.b = b;
-                    sl.shift = {{s[0], s[1], s[2]}};
+                    const bool aLower = ida < p.id[b];
+                    sl.a = aLower ? a : b;
+                    sl.b = aLower ? b : a;
+                    const std::int8_t sg = aLower ? 1 : -1;
+                    sl.shift = {{std::int8_t(sg*s[0]), std::int8_t(sg*s[1]), std::int8_t(sg*s[2])}};
                     sl.hasHist = 0;
                     pairs.push_back(sl);
                 }
@@ -168,13 +178,15 @@ void Foam::dem::demNeighbourSearch::build
         }
         if (ordered)
         {
-            // the partners of a in increasing id (a handful: insertion sort)
+            // the partners of a in increasing (key, id) (a handful: insertion
+            // sort); the partner of slot q is the one of its two that is not a
+            const auto partner = [&](const demPairSlot& sl) { return sl.a == a ? sl.b : sl.a; };
             for (std::size_t q = first + 1; q < pairs.size(); ++q)
             {
                 const demPairSlot sl = pairs[q];
-                const particleId idb = p.id[sl.b];
+                const std::uint32_t c = partner(sl);
                 std::size_t j = q;
-                while (j > first && p.id[pairs[j - 1].b] > idb)
+                while (j > first && before(c, partner(pairs[j - 1])))
                 {
                     pairs[j] = pairs[j - 1];
                     --j;

@@ -13,14 +13,18 @@ Description
 
     Each pair is stored once, a being the lower stable id of the two, so
     that it is evaluated the same way whatever the storage order. Ordered
-    (the default) the list is sorted by (id_a, id_b): a in increasing id,
-    the partners of one a in increasing id. A plain scatter of the pair
+    (the default) the list is sorted by the order (orderKey, id) of the
+    particles: in rows, one per particle o in increasing order, each with
+    the partners after o, in increasing order. A plain scatter of the pair
     forces in list order then adds every particle's contacts in increasing
-    partner id (the partners below it come from earlier a, those above it
-    from its own run of slots), so the sum is bitwise independent of the
+    partner order (the partners before it come from earlier rows, those
+    after it from its own row), so the sum is bitwise independent of the
     storage order, the ghosts and the decomposition without a contact
-    buffer or a per-particle sort. Unordered: a in storage order, partners
-    in cell order (reproducible for one storage order only).
+    buffer or a per-particle sort. With all keys 0 that is the id order; a
+    spatial key (demSystem::setOrderKeys) makes the rows follow the space,
+    and with the storage in the same order the walk reads memory in order.
+    Unordered: a in storage order, partners in cell order (reproducible for
+    one storage order only).
     spatialOrder() gives a Morton-curve permutation for reordering the
     storage (locality at large N).
 
@@ -101,7 +105,7 @@ public:
         bool ordered = true
     );
 
-    //- Storage indices in increasing stable id (valid after build)
+    //- Storage indices in increasing (orderKey, id) (valid after build)
     const std::vector<std::uint32_t>& idOrder() const { return idOrder_; }
 
     double cellSize() const { return cellSize_; }

@@ -49,6 +49,16 @@ void Foam::dem::demSettings::validate() const
     {
         throw parameterError("coordinationNumber", coordinationNumber, "[1, inf)", "DEM settings");
     }
+    if (spatialSumOrder && reorderInterval != 0)
+    {
+        throw parameterError("reorderInterval", reorderInterval,
+            "0 with spatialSumOrder (which keeps the storage in its own order)", "DEM settings");
+    }
+    if (spatialSumOrder && !deterministicSum)
+    {
+        throw parameterError("spatialSumOrder", std::string("on"), "off without deterministicSum",
+            "DEM settings");
+    }
     if (!std::isfinite(maxInitialOverlap) || !(maxInitialOverlap > 0))
     {
         throw parameterError("maxInitialOverlap", maxInitialOverlap, "> 0", "DEM settings");
@@ -118,6 +128,59 @@ void Foam::dem::demSystem::sortById()
     std::sort(perm.begin(), perm.end(),
         [&](std::size_t i, std::size_t j) { return particles_.id[i] < particles_.id[j]; });
     particles_.reorder(perm);
+    needRebuild_ = true;
+}
+
+void Foam::dem::demSystem::sortByOrderKey()
+{
+    demParticles& P = particles_;
+    const std::size_t N = P.size();
+    const auto before = [&](std::size_t i, std::size_t j)
+    {
+        if (P.ghost[i] != P.ghost[j]) return P.ghost[j] != 0;
+        if (P.orderKey[i] != P.orderKey[j]) return P.orderKey[i] < P.orderKey[j];
+        return P.id[i] < P.id[j];
+    };
+    bool sorted = true;
+    for (std::size_t i = 1; i < N && sorted; ++i) sorted = !before(i, i - 1);
+    if (sorted) return;
+    std::vector<std::size_t> perm(N);
+    for (std::size_t i = 0; i < N; ++i) perm[i] = i;
+    std::sort(perm.begin(), perm.end(), before);
+    P.reorder(perm);
+    for (std::vector<vec3>* a : {&vEnd_, &wEnd_})
+    {
+        if (a->size() != N) continue;
+        std::vector<vec3> b(N);
+        for (std::size_t i = 0; i < N; ++i) b[i] = (*a)[perm[i]];
+        a->swap(b);
+    }
+    needRebuild_ = true;
+}
+
+void Foam::dem::demSystem::setOrderKeys()
+{
+    if (!settings_.spatialSumOrder) return;
+    double h = 0;
+    for (int s = 0; s < table_.nSpecies(); ++s)
+    {
+        h = std::max(h, table_.species(s).diameter);
+    }
+    demParticles& P = particles_;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        std::uint32_t key = 0;
+        for (int q = 2; q >= 0; --q)
+        {
+            // the cell modulo 1024 (exact: floor of a double, then fmod)
+            double c = std::floor(P.x[i][q]/h);
+            c -= 1024.0*std::floor(c/1024.0);
+            const std::uint32_t ci = c >= 0 && c < 1024 ? std::uint32_t(c) : 0u;
+            key = key << 10 | ci;
+        }
+        P.orderKey[i] = key;
+    }
+    keysChanged_ = true;
     needRebuild_ = true;
 }
 
@@ -311,6 +374,7 @@ std::size_t Foam::dem::demSystem::memoryBytes() const
         + pairConst_.capacity()*sizeof(pairConstants)
         + triHist_.capacity()*sizeof(triHistory)
         + pairKeys_.capacity()*sizeof(pairKeys_[0])
+        + pairOrderKeys_.capacity()*sizeof(pairOrderKeys_[0])
         + (planeSlots_.capacity() + cylSlots_.capacity())*sizeof(wallSlot)
         + (planeKeys_.capacity() + cylKeys_.capacity())*sizeof(planeKeys_[0])
         + (x0_.capacity() + vEnd_.capacity() + wEnd_.capacity())*sizeof(vec3)

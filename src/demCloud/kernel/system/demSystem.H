@@ -69,6 +69,14 @@ struct demSettings
     //  docs/performance.md); below, the prefetches only cost instructions.
     //  No effect on the results
     std::size_t prefetchMinParticles = 65536;
+    //- Sum the pair forces in a spatial order (orderKey, id) instead of the
+    //  id order, and keep the storage in it: once a bed has mixed, the id
+    //  order is spread over the space and the pair loop reads memory at
+    //  random. The keys are set by setOrderKeys (the caller decides when, at
+    //  the same steps on every processor) and move with the particles, so the
+    //  results stay independent of storage, skin, decomposition and restart;
+    //  they differ from the id order's at round-off. Not with reorderInterval
+    bool spatialSumOrder = false;
     demPeriodicBox periodic;
     //- Stability check: the number of contacts whose explicit dashpots and
     //  springs act on one particle at once (1: a single contact; ~6 bounds a
@@ -137,6 +145,7 @@ private:
     struct pairConstants { double mEff; double rEff; };
     std::vector<pairConstants> pairConst_;
     std::vector<std::pair<particleId, particleId>> pairKeys_;
+    std::vector<std::array<std::uint32_t, 2>> pairOrderKeys_;   //!< orderKey of a, b at the build
     std::vector<std::pair<std::uint32_t, particleId>> planeKeys_;
     std::vector<std::pair<std::uint32_t, particleId>> cylKeys_;
     std::vector<wallSlot> planeSlots_;
@@ -185,6 +194,7 @@ private:
     stabilityReport report_;
     bool initialised_ = false;
     bool needRebuild_ = true;
+    bool keysChanged_ = false;   //!< order keys set since the last build
     long step_ = 0;
     double time_ = 0;
     std::size_t nRebuilds_ = 0;
@@ -232,6 +242,15 @@ public:
     void markModified() { needRebuild_ = true; }
     //- Reorder storage by stable id (better locality of the pair loop)
     void sortById();
+    //- Reorder storage by (orderKey, id), the pair sums' order (the own
+    //  particles before the ghosts); rebuilds the lists at the next step
+    void sortByOrderKey();
+    //- Spatial order keys from the positions now (spatialSumOrder): cells of
+    //  the largest diameter of the species table, 10 bits per direction (z
+    //  slowest, periodic in 1024 cells); call at the same step everywhere
+    //  (all processors, a restarted run), e.g. every n fluid steps. Takes
+    //  effect at the next list build, which it requests
+    void setOrderKeys();
 
     //- Stability analysis + dt check, initial overlap check, first forces
     //  (restartForces: keep the f/torque already in the arrays, e.g. read

@@ -40,6 +40,95 @@ void mergeSprings(std::vector<std::pair<Key, Foam::dem::contactSprings>>& v)
     }
     v.resize(out);
 }
+
+// The key of a pair in the ordered list's walk: (key, id) of the row's
+// particle, then of the partner (the list increases in it)
+struct walkKey
+{
+    std::uint32_t ko;
+    Foam::dem::particleId io;
+    std::uint32_t kp;
+    Foam::dem::particleId ip;
+
+    static walkKey of(std::uint32_t ka, Foam::dem::particleId ia, std::uint32_t kb,
+        Foam::dem::particleId ib)
+    {
+        const bool aFirst = ka < kb || (ka == kb && ia < ib);
+        return aFirst ? walkKey{ka, ia, kb, ib} : walkKey{kb, ib, ka, ia};
+    }
+    bool operator<(const walkKey& w) const
+    {
+        if (ko != w.ko) return ko < w.ko;
+        if (io != w.io) return io < w.io;
+        if (kp != w.kp) return kp < w.kp;
+        return ip < w.ip;
+    }
+    bool operator==(const walkKey& w) const
+    {
+        return ko == w.ko && io == w.io && kp == w.kp && ip == w.ip;
+    }
+};
+
+// Finds keys of a new list among those of the old one: a cursor that only
+// moves forward while both increase (the usual case), else a binary search
+// (over the old keys themselves, or over their sorted permutation when they
+// do not increase, e.g. wall contacts walked in a spatial order)
+template<class Key>
+class keyFinder
+{
+    const std::vector<Key>& keys_;
+    std::vector<std::uint32_t> sorted_;
+    bool increasing_ = true;
+    bool searching_ = false;
+    std::size_t cursor_ = 0;
+    const Key* last_ = nullptr;
+    Key lastKey_{};
+
+public:
+    static constexpr std::size_t none = std::size_t(-1);
+
+    explicit keyFinder(const std::vector<Key>& keys)
+    :
+        keys_(keys)
+    {
+        for (std::size_t k = 1; k < keys.size() && increasing_; ++k)
+        {
+            increasing_ = keys[k - 1] < keys[k];
+        }
+        if (!increasing_)
+        {
+            sorted_.resize(keys.size());
+            for (std::size_t k = 0; k < keys.size(); ++k) sorted_[k] = std::uint32_t(k);
+            std::sort(sorted_.begin(), sorted_.end(),
+                [&](std::uint32_t i, std::uint32_t j) { return keys[i] < keys[j]; });
+        }
+    }
+
+    std::size_t find(const Key& key)
+    {
+        const std::size_t n = keys_.size();
+        if (increasing_)
+        {
+            // the cursor while the new keys increase; once they do not, a
+            // binary search for every key (a cursor sent back and forth
+            // would cost the length of the list each time)
+            if (last_ && !(lastKey_ < key)) searching_ = true;
+            last_ = &lastKey_;
+            lastKey_ = key;
+            if (searching_)
+            {
+                const std::size_t k =
+                    std::size_t(std::lower_bound(keys_.begin(), keys_.end(), key) - keys_.begin());
+                return k < n && keys_[k] == key ? k : none;
+            }
+            while (cursor_ < n && keys_[cursor_] < key) ++cursor_;
+            return cursor_ < n && keys_[cursor_] == key ? cursor_ : none;
+        }
+        const auto it = std::lower_bound(sorted_.begin(), sorted_.end(), key,
+            [&](std::uint32_t i, const Key& k) { return keys_[i] < k; });
+        return it != sorted_.end() && keys_[*it] == key ? *it : none;
+    }
+};
 } // namespace
 
 void Foam::dem::demSystem::rebuild()
@@ -50,6 +139,11 @@ void Foam::dem::demSystem::rebuild()
     {
         for (std::size_t i = 0; i < N; ++i) settings_.periodic.wrap(P.x[i]);
     }
+
+    // the storage in the sums' order (spatial keys): the walk reads memory in
+    // order. With an exchange the processor exchange sorts the own particles
+    // itself, before it adds the ghosts (it keeps their storage indices)
+    if (settings_.spatialSumOrder && !exchange_ && N > 1) sortByOrderKey();
 
     // optional storage reordering along a Morton curve (locality)
     if (settings_.reorderInterval > 0 && N > 1
@@ -68,39 +162,63 @@ void Foam::dem::demSystem::rebuild()
         }
     }
 
-    // springs of the old list, sorted by (id_a, id_b), to find them again
+    // Springs of the old list, to find them again. The ordered list walks
+    // in increasing walk key, so its springs are already sorted by it with
+    // one entry per key; after new order keys, imports, or with the
+    // unordered list: by (id_a, id_b), sorted and merged with the imports
     const bool rollHist = rolling_ == rollingModelType::epsd;
+    std::vector<walkKey> oldWalk;
+    std::vector<contactSprings> oldWalkSprings;
     std::vector<std::pair<std::pair<particleId, particleId>, contactSprings>> old;
-    old.reserve(pairs_.size() + pendingPairs_.size());
-    bool increasing = true;
-    for (std::size_t s = 0; s < pairs_.size(); ++s)
+    bool byWalk = settings_.deterministicSum && !keysChanged_ && pendingPairs_.empty();
+    for (std::size_t s = 0; s < pairs_.size() && byWalk; ++s)
     {
         if (!pairs_[s].hasHist) continue;
         contactSprings c;
         c.t = pairHist_[s];
         c.r = rollHist ? pairRoll_[s] : vec3::Zero();
         c.has = 3;
-        increasing = increasing && (old.empty() || old.back().first < pairKeys_[s]);
-        old.emplace_back(pairKeys_[s], c);
+        const walkKey w = walkKey::of(pairOrderKeys_[s][0], pairKeys_[s].first,
+            pairOrderKeys_[s][1], pairKeys_[s].second);
+        byWalk = oldWalk.empty() || oldWalk.back() < w;
+        oldWalk.push_back(w);
+        oldWalkSprings.push_back(c);
     }
-    // the ordered list (deterministicSum) is already sorted with one entry
-    // per key, which the merge would leave as it is
-    if (!increasing || !pendingPairs_.empty())
+    if (!byWalk)
     {
+        oldWalk.clear();
+        oldWalkSprings.clear();
+        old.reserve(pairs_.size() + pendingPairs_.size());
+        for (std::size_t s = 0; s < pairs_.size(); ++s)
+        {
+            if (!pairs_[s].hasHist) continue;
+            contactSprings c;
+            c.t = pairHist_[s];
+            c.r = rollHist ? pairRoll_[s] : vec3::Zero();
+            c.has = 3;
+            old.emplace_back(pairKeys_[s], c);
+        }
         for (const auto& pp : pendingPairs_) old.push_back(pp);
         pendingPairs_.clear();
         mergeSprings(old);
     }
+    keysChanged_ = false;
 
     search_.build(P, skin_, settings_.periodic, pairs_, settings_.deterministicSum);
     const std::size_t np = pairs_.size();
     pairKeys_.resize(np);
+    pairOrderKeys_.resize(np);
     pairHist_.resize(np);
     pairRoll_.assign(rollHist ? np : 0, vec3::Zero());
     pairConst_.resize(np);
-    // the new list's keys increase too when it is ordered: a cursor that only
-    // moves forward finds them, else a binary search
-    std::size_t cursor = 0;
+    std::vector<std::pair<particleId, particleId>> oldIds;
+    if (!byWalk)
+    {
+        oldIds.resize(old.size());
+        for (std::size_t k = 0; k < old.size(); ++k) oldIds[k] = old[k].first;
+    }
+    keyFinder<walkKey> walkFinder(oldWalk);
+    keyFinder<std::pair<particleId, particleId>> idFinder(oldIds);
     for (std::size_t s = 0; s < np; ++s)
     {
         // the pair loop's expressions, evaluated once per build: the same bits
@@ -108,24 +226,29 @@ void Foam::dem::demSystem::rebuild()
         pairConst_[s].mEff = P.mass[a]*P.mass[b]/(P.mass[a] + P.mass[b]);
         pairConst_[s].rEff = P.radius[a]*P.radius[b]/(P.radius[a] + P.radius[b]);
         const std::pair<particleId, particleId> key(P.id[a], P.id[b]);
-        const bool forward = s == 0 || pairKeys_[s - 1] < key;
         pairKeys_[s] = key;
-        if (old.empty()) continue;
-        if (forward)
+        pairOrderKeys_[s] = {{P.orderKey[a], P.orderKey[b]}};
+        const contactSprings* c = nullptr;
+        if (byWalk)
         {
-            while (cursor < old.size() && old[cursor].first < key) ++cursor;
+            if (oldWalk.empty()) continue;
+            const std::size_t k = walkFinder.find
+            (
+                walkKey::of(P.orderKey[a], key.first, P.orderKey[b], key.second)
+            );
+            if (k != keyFinder<walkKey>::none) c = &oldWalkSprings[k];
         }
         else
         {
-            cursor = std::size_t(std::lower_bound(old.begin(), old.end(), key,
-                [](const auto& u, const std::pair<particleId, particleId>& k)
-                { return u.first < k; }) - old.begin());
+            if (old.empty()) continue;
+            const std::size_t k = idFinder.find(key);
+            if (k != keyFinder<std::pair<particleId, particleId>>::none) c = &old[k].second;
         }
-        if (cursor < old.size() && old[cursor].first == key)
+        if (c)
         {
             pairs_[s].hasHist = 1;
-            pairHist_[s] = old[cursor].second.t;
-            if (rollHist) pairRoll_[s] = old[cursor].second.r;
+            pairHist_[s] = c->t;
+            if (rollHist) pairRoll_[s] = c->r;
         }
     }
 
@@ -169,7 +292,7 @@ void Foam::dem::demSystem::buildWallCandidates()
                 oldKeys.push_back(a.first);
             }
         }
-        std::size_t k = 0;
+        keyFinder<std::pair<std::uint32_t, particleId>> finder(oldKeys);
         for (std::uint32_t w = 0; w < walls.size(); ++w)
         {
             for (const std::uint32_t i : order)
@@ -181,8 +304,8 @@ void Foam::dem::demSystem::buildWallCandidates()
                 {
                     const std::pair<std::uint32_t, particleId> key(w, P.id[i]);
                     wallSlot sl{i, w, vec3::Zero(), vec3::Zero()};
-                    while (k < oldKeys.size() && oldKeys[k] < key) ++k;
-                    if (k < oldKeys.size() && oldKeys[k] == key)
+                    const std::size_t k = oldKeys.empty() ? finder.none : finder.find(key);
+                    if (k != finder.none)
                     {
                         sl.hist = old[k].hist;
                         sl.roll = old[k].roll;
@@ -232,7 +355,7 @@ void Foam::dem::demSystem::buildWallCandidates()
             oldTriHist.push_back(kv.second);
         }
     }
-    std::size_t kTri = 0;
+    keyFinder<std::pair<std::uint32_t, particleId>> triFinder(oldTriKeys);
     triCandStart_.assign(1, 0);
     triCandParticle_.clear();
     triCandSurface_.clear();
@@ -313,12 +436,8 @@ void Foam::dem::demSystem::buildWallCandidates()
                 triCandStart_.push_back(std::uint32_t(triCand_.size()));
                 const std::pair<std::uint32_t, particleId> key(s, P.id[i]);
                 triKeys_.push_back(key);
-                while (kTri < oldTriKeys.size() && oldTriKeys[kTri] < key) ++kTri;
-                triHist_.push_back
-                (
-                    kTri < oldTriKeys.size() && oldTriKeys[kTri] == key
-                  ? oldTriHist[kTri] : triHistory()
-                );
+                const std::size_t kTri = oldTriKeys.empty() ? triFinder.none : triFinder.find(key);
+                triHist_.push_back(kTri != triFinder.none ? oldTriHist[kTri] : triHistory());
             }
         }
     }

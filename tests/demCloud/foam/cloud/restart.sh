@@ -2,7 +2,8 @@
 # Case test: a run stopped at a write time and restarted from it continues as if it had
 # not stopped (positions, velocities and spins at the end equal, contact history read
 # back), serial or on N processors; with DEM_WRITE_FORMAT=binary in binary (every
-# cloud file at the restart time checked to be binary; the equality is bitwise).
+# cloud file at the restart time checked to be binary; the equality is bitwise); with
+# DEM_SUM_ORDER=spatial the pair sums in the spatial order (its keys read back).
 #   restart.sh [N]
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -18,6 +19,14 @@ prepare() {
     demBoxCase "$d" "$endTime" 0.025
     sed -i "s/^numberOfSubdomains .*/numberOfSubdomains $np;/; s/n           (2 2 1);/n           ($np 1 1);/" \
         "$d/system/decomposeParDict"
+    # DEM_SUM_ORDER=spatial: the pair sums in the spatial order, new keys every
+    # DEM_ORDER_KEY_INTERVAL (20) case steps: the restart at step 25 must read back the
+    # keys it was written with and take new ones at the steps the uninterrupted run does
+    # (both runs' keys are compared at the end)
+    if [ "${DEM_SUM_ORDER:-id}" = spatial ]; then
+        sed -i "s/^timeStep /spatialSumOrder yes;\norderKeyInterval ${DEM_ORDER_KEY_INTERVAL:-20};\ntimeStep /" \
+            "$d/constant/demCloudProperties"
+    fi
     runIn "$d" blockMesh
     runIn "$d" demInsertParticles
     [ "$np" -gt 1 ] && runIn "$d" decomposePar
@@ -33,6 +42,10 @@ sed -i "s/^startFrom .*/startFrom       latestTime;/; s/^endTime .*/endTime     
 run "$work/restarted"
 grep -q "contactHistory" <(ls "$work/restarted/$([ "$np" -gt 1 ] && echo processor0/)0.025/lagrangian/demCloud") \
     || { echo "FAIL: no contact history written at 0.025"; exit 1; }
+if [ "${DEM_SUM_ORDER:-id}" = spatial ]; then
+    grep -q "orderKey" <(ls "$work/restarted/$([ "$np" -gt 1 ] && echo processor0/)0.025/lagrangian/demCloud") \
+        || { echo "FAIL: no order keys written at 0.025"; exit 1; }
+fi
 if [ "${DEM_WRITE_FORMAT:-ascii}" = binary ]; then
     for f in x U omega d speciesId origId contactHistory contactHistoryKeys f torque positions; do
         grep -aq "^    format      binary;" \
@@ -61,6 +74,13 @@ if ok:
     dx, du, dw = (np.abs(a[k] - b[k]).max() for k in (1, 2, 3))
     print(f"restarted vs uninterrupted: max |dx| = {dx:.3e} m, |dU| = {du:.3e} m/s, |domega| = {dw:.3e} 1/s")
     ok = dx == 0 and du == 0 and dw == 0
+    if os.environ.get("DEM_SUM_ORDER") == "spatial":
+        def keys(case):
+            d = f"{case}/" + os.environ.get("END2", "0.05") + "/lagrangian/demCloud"
+            return read_cloud_field(f"{d}/orderKey")[np.argsort(read_cloud_field(f"{d}/origId").astype(int))]
+        ka, kb = keys(sys.argv[1]), keys(sys.argv[2])
+        print(f"order keys at the end: {np.count_nonzero(ka != kb)} of {len(ka)} differ")
+        ok = ok and np.array_equal(ka, kb) and np.count_nonzero(ka) > 0
 else:
     print("FAIL: particle sets differ")
 print("PASS" if ok else "FAIL")

@@ -17,9 +17,16 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/demTest-parallelDEM-XXXXXX")
 trap '[ -n "${DEM_KEEP_TEST_CASES:-}" ] || rm -rf "$work"' EXIT
 
 demBoxCase "$work/serial" ${END:-0.05} ${END:-0.05}
-# the serial run reorders its storage along a Morton curve every 3 list builds: results
-# must not depend on the storage order either
-sed -i 's/^timeStep /reorderInterval 3;\ntimeStep /' "$work/serial/constant/demCloudProperties"
+# With DEM_SUM_ORDER=id the pair sums in the id order (the cloud's default) in both runs,
+# and the serial run reorders its storage along a Morton curve every 3 list builds: results
+# must not depend on the storage order either. Otherwise the spatial order (spatialSumOrder,
+# which keeps the storage in its own order) with new keys every 7 case steps: the keys must
+# travel with the particles.
+if [ "${DEM_SUM_ORDER:-spatial}" = id ]; then
+    sed -i 's/^timeStep /reorderInterval 3;\ntimeStep /' "$work/serial/constant/demCloudProperties"
+else
+    sed -i 's/^timeStep /spatialSumOrder yes;\norderKeyInterval 7;\ntimeStep /' "$work/serial/constant/demCloudProperties"
+fi
 runIn "$work/serial" blockMesh
 runIn "$work/serial" demInsertParticles
 runIn "$work/serial" demParticleFoam
@@ -28,6 +35,9 @@ demBoxCase "$work/parallel" ${END:-0.05} ${END:-0.05}
 sed -i "s/^numberOfSubdomains .*/numberOfSubdomains $np;/" "$work/parallel/system/decomposeParDict"
 [ "$np" = 2 ] && sed -i "s/n           (2 2 1);/n           (2 1 1);/" "$work/parallel/system/decomposeParDict"
 sed -i 's/^timeStep /checkParticlesEveryStep yes;\ntimeStep /' "$work/parallel/constant/demCloudProperties"
+if [ "${DEM_SUM_ORDER:-spatial}" != id ]; then
+    sed -i 's/^timeStep /spatialSumOrder yes;\norderKeyInterval 7;\ntimeStep /' "$work/parallel/constant/demCloudProperties"
+fi
 runIn "$work/parallel" blockMesh
 runIn "$work/parallel" demInsertParticles
 runIn "$work/parallel" decomposePar
@@ -109,3 +119,20 @@ fi
 grep -q "Keyword 'reorderInterval' = 3 is not supported in parallel runs" "$work/parallel/log.badReorder" \
     || { echo "FAIL: no clear reorderInterval error:"; grep -A3 FATAL "$work/parallel/log.badReorder" | head; exit 1; }
 echo "reorderInterval 3 refused in parallel as expected"
+
+# The sums' order: spatialSumOrder yes together with reorderInterval, and orderKeyInterval 0,
+# are refused (serially) with the keyword and the allowed values
+refused() {   # entries, expected message
+    cp "$work/serial/constant/demCloudProperties" "$work/serial/constant/demCloudProperties.orig"
+    sed -i "s/^timeStep /$1\ntimeStep /" "$work/serial/constant/demCloudProperties"
+    if ( cd "$work/serial" && demParticleFoam > log.badOrder 2>&1 ); then
+        echo "FAIL: '$1' was accepted"; exit 1
+    fi
+    grep -q "$2" "$work/serial/log.badOrder" \
+        || { echo "FAIL: no clear error for '$1':"; grep -A4 FATAL "$work/serial/log.badOrder" | head; exit 1; }
+    mv "$work/serial/constant/demCloudProperties.orig" "$work/serial/constant/demCloudProperties"
+    echo "'$1' refused as expected"
+}
+sed -i '/^reorderInterval /d; /^spatialSumOrder /d' "$work/serial/constant/demCloudProperties"
+refused "spatialSumOrder yes;\nreorderInterval 3;" "Keyword 'spatialSumOrder' = yes with 'reorderInterval' = 3"
+refused "orderKeyInterval 0;" "Keyword 'orderKeyInterval' = 0 is out of range: allowed range \[1, inf)"
