@@ -147,7 +147,15 @@ void Foam::dem::demSystem::sortByOrderKey()
     std::vector<std::size_t> perm(N);
     for (std::size_t i = 0; i < N; ++i) perm[i] = i;
     std::sort(perm.begin(), perm.end(), before);
-    P.reorder(perm);
+    reorderStorage(perm);
+    needRebuild_ = true;
+}
+
+void Foam::dem::demSystem::reorderStorage(const std::vector<std::size_t>& perm)
+{
+    const std::size_t N = particles_.size();
+    particles_.reorder(perm);
+    // the predicted end-of-step velocities move with their particles
     for (std::vector<vec3>* a : {&vEnd_, &wEnd_})
     {
         if (a->size() != N) continue;
@@ -155,7 +163,6 @@ void Foam::dem::demSystem::sortByOrderKey()
         for (std::size_t i = 0; i < N; ++i) b[i] = (*a)[perm[i]];
         a->swap(b);
     }
-    needRebuild_ = true;
 }
 
 void Foam::dem::demSystem::setOrderKeys()

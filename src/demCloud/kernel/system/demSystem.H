@@ -202,6 +202,9 @@ private:
     std::size_t nWallContacts_ = 0;
 
     void rebuild();
+    //- Permute the particle storage (new index k holds old index perm[k]) and
+    //  the per-particle state kept beside it
+    void reorderStorage(const std::vector<std::size_t>& perm);
     void computeForces(double dtHist);
     //- Pair contacts (demSystemPairForces.C): dispatch on the model once,
     //  then the loop over the pair list

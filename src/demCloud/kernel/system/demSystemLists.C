@@ -151,15 +151,7 @@ void Foam::dem::demSystem::rebuild()
     {
         double rmax = 0;
         for (double r : P.radius) rmax = std::max(rmax, r);
-        const std::vector<std::size_t> perm = spatialOrder(P, 2*rmax + skin_);
-        P.reorder(perm);
-        for (std::vector<vec3>* a : {&vEnd_, &wEnd_})
-        {
-            if (a->size() != N) continue;
-            std::vector<vec3> b(N);
-            for (std::size_t i = 0; i < N; ++i) b[i] = (*a)[perm[i]];
-            a->swap(b);
-        }
+        reorderStorage(spatialOrder(P, 2*rmax + skin_));
     }
 
     // Springs of the old list, to find them again. The ordered list walks
