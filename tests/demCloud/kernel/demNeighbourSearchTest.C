@@ -179,6 +179,29 @@ bool bitwiseEqual
     }
     return true;
 }
+//- Every spring of 'ref' exists in 'got' and agrees to 1e-9 relative, the
+//  same count, and the largest grew over many steps (one lost at a rebuild
+//  would hold a single step's displacement, |v_t| dt < 1e-6 m in runScene)
+void expectSameSprings
+(
+    const std::map<std::pair<particleId, particleId>, vec3>& ref,
+    const std::map<std::pair<particleId, particleId>, vec3>& got,
+    const char* what
+)
+{
+    ASSERT_GT(ref.size(), 20u);
+    EXPECT_EQ(ref.size(), got.size());
+    double largest = 0;
+    for (const auto& kv : ref)
+    {
+        largest = std::max(largest, kv.second.norm());
+        const auto it = got.find(kv.first);
+        ASSERT_TRUE(it != got.end()) << "spring " << kv.first.first << "-"
+            << kv.first.second << " lost " << what;
+        EXPECT_LT((it->second - kv.second).norm(), 1e-9*kv.second.norm() + 1e-18);
+    }
+    EXPECT_GT(largest, 5e-6);
+}
 } // namespace
 
 TEST(DemNeighbourSearch, MatchesBruteForceWithSizeRatio4)
@@ -257,20 +280,7 @@ TEST(DemNeighbourSearch, SpringsSurviveRebuildsInBothListOrders)
     runScene(rev, 1e-6, 60, false, 0, false, &scatter, &nScatter);
     EXPECT_GT(nOrdered, 50);
     EXPECT_GT(nScatter, 50);
-    ASSERT_GT(ordered.size(), 20u);
-    EXPECT_EQ(ordered.size(), scatter.size());
-    double largest = 0;
-    for (const auto& kv : ordered)
-    {
-        largest = std::max(largest, kv.second.norm());
-        const auto it = scatter.find(kv.first);
-        ASSERT_TRUE(it != scatter.end()) << "spring " << kv.first.first << "-"
-            << kv.first.second << " lost in scatter mode";
-        EXPECT_LT((it->second - kv.second).norm(), 1e-9*kv.second.norm() + 1e-18);
-    }
-    // springs that grew over many steps: one lost at a rebuild would hold a
-    // single step's displacement (|v_t| dt < 1e-6 m here)
-    EXPECT_GT(largest, 5e-6);
+    expectSameSprings(ordered, scatter, "in scatter mode");
 }
 
 TEST(DemNeighbourSearch, PrefetchingLeavesTheBitsAsTheyAre)
@@ -321,18 +331,7 @@ TEST(DemNeighbourSearch, SpatialSumOrderKeepsSpringsAndAgreesWithIdOrder)
     const auto a = runScene(fwd, 1e-6, 60, false, 0, true, &byId, &nById);
     const auto b = runScene(fwd, 1e-6, 60, false, 0, true, &spatial, &nSpatial, 65536, 7);
     EXPECT_GT(nSpatial, 20);
-    ASSERT_FALSE(byId.empty());
-    double largest = 0;
-    for (const auto& kv : byId)
-    {
-        const auto it = spatial.find(kv.first);
-        ASSERT_TRUE(it != spatial.end())
-            << "spring " << kv.first.first << "-" << kv.first.second << " lost with spatial keys";
-        EXPECT_LE((it->second - kv.second).norm(), 1e-9*kv.second.norm());
-        largest = std::max(largest, kv.second.norm());
-    }
-    EXPECT_EQ(byId.size(), spatial.size());
-    EXPECT_GT(largest, 5e-6);
+    expectSameSprings(byId, spatial, "with spatial keys");
     for (const auto& kv : a)
     {
         for (int q = 0; q < 9; ++q)

@@ -81,7 +81,7 @@ class keyFinder
     bool increasing_ = true;
     bool searching_ = false;
     std::size_t cursor_ = 0;
-    const Key* last_ = nullptr;
+    bool started_ = false;   //!< lastKey_ holds the key of the last find
     Key lastKey_{};
 
 public:
@@ -112,8 +112,8 @@ public:
             // the cursor while the new keys increase; once they do not, a
             // binary search for every key (a cursor sent back and forth
             // would cost the length of the list each time)
-            if (last_ && !(lastKey_ < key)) searching_ = true;
-            last_ = &lastKey_;
+            if (started_ && !(lastKey_ < key)) searching_ = true;
+            started_ = true;
             lastKey_ = key;
             if (searching_)
             {
@@ -162,19 +162,19 @@ void Foam::dem::demSystem::rebuild()
     std::vector<walkKey> oldWalk;
     std::vector<contactSprings> oldWalkSprings;
     std::vector<std::pair<std::pair<particleId, particleId>, contactSprings>> old;
+    const auto springsOf = [&](std::size_t s)
+    {
+        return contactSprings{pairHist_[s], rollHist ? pairRoll_[s] : vec3::Zero(), 3};
+    };
     bool byWalk = settings_.deterministicSum && !keysChanged_ && pendingPairs_.empty();
     for (std::size_t s = 0; s < pairs_.size() && byWalk; ++s)
     {
         if (!pairs_[s].hasHist) continue;
-        contactSprings c;
-        c.t = pairHist_[s];
-        c.r = rollHist ? pairRoll_[s] : vec3::Zero();
-        c.has = 3;
         const walkKey w = walkKey::of(pairOrderKeys_[s][0], pairKeys_[s].first,
             pairOrderKeys_[s][1], pairKeys_[s].second);
         byWalk = oldWalk.empty() || oldWalk.back() < w;
         oldWalk.push_back(w);
-        oldWalkSprings.push_back(c);
+        oldWalkSprings.push_back(springsOf(s));
     }
     if (!byWalk)
     {
@@ -183,12 +183,7 @@ void Foam::dem::demSystem::rebuild()
         old.reserve(pairs_.size() + pendingPairs_.size());
         for (std::size_t s = 0; s < pairs_.size(); ++s)
         {
-            if (!pairs_[s].hasHist) continue;
-            contactSprings c;
-            c.t = pairHist_[s];
-            c.r = rollHist ? pairRoll_[s] : vec3::Zero();
-            c.has = 3;
-            old.emplace_back(pairKeys_[s], c);
+            if (pairs_[s].hasHist) old.emplace_back(pairKeys_[s], springsOf(s));
         }
         for (const auto& pp : pendingPairs_) old.push_back(pp);
         pendingPairs_.clear();
