@@ -378,6 +378,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
             new demRateInjection(mesh_, dict_, cloudName_, species_, *system_)
         );
     }
+    const scalar dInUse = setSizeDiameter();
 
     if (dict_.found("contactOutput"))
     {
@@ -441,8 +442,11 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
 
     if (Pstream::parRun())
     {
-        scalar dMax = 0;
-        for (const auto& sp : species_) dMax = max(dMax, sp.dMax());
+        scalar dMax = dInUse;
+        if (!(dMax > 0))
+        {
+            for (const auto& sp : species_) dMax = max(dMax, sp.dMax());
+        }
         const dem::demSettings& set = system_->settings();
         const scalar skin = set.skin > 0 ? set.skin : set.skinFactor*dMax;
         const scalar minHalo = dMax + skin;
@@ -452,7 +456,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
             FatalIOErrorInFunction(dict_)
                 << "Keyword 'haloWidth' = " << halo << " is out of range: "
                 << "allowed range [" << minHalo << ", inf) (largest particle "
-                << "diameter " << dMax << " + Verlet skin " << skin << ")"
+                << "diameter in use " << dMax << " + Verlet skin " << skin << ")"
                 << exit(FatalIOError);
         }
         exchange_.reset
@@ -559,6 +563,57 @@ void Foam::demCloud::writeFrames(bool start)
     }
 }
 
+
+Foam::scalar Foam::demCloud::setSizeDiameter()
+{
+    // counts per species over all processors; an injected species counts as
+    // used from the start (its particles may arrive at any step)
+    labelList count(species_.size(), 0);
+    scalar dParticles = 0;
+    const auto& P = system_->particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        if (P.ghost[i]) continue;
+        ++count[P.species[i]];
+        dParticles = max(dParticles, 2*P.radius[i]);
+    }
+    Pstream::listCombineGather(count, plusEqOp<label>());
+    Pstream::listCombineScatter(count);
+    reduce(dParticles, maxOp<scalar>());
+    if (injection_)
+    {
+        for (const int s : injection_->insertion().settings().species)
+        {
+            count[s] = max(count[s], label(1));
+        }
+    }
+    scalar d = 0;
+    wordList unused;
+    forAll(count, s)
+    {
+        if (count[s] > 0)
+        {
+            d = max(d, species_[s].dMax());
+        }
+        else
+        {
+            unused.append(word(species_[s].name));
+        }
+    }
+    if (d > 0)
+    {
+        d = max(d, dParticles);
+        system_->setSizeDiameter(d);
+        if (unused.size())
+        {
+            Info<< "demCloud " << cloudName_ << ": species " << unused
+                << " without particles or injection: the Verlet skin, the halo "
+                << "and the search cells follow the largest diameter in use, "
+                << d << " m" << endl;
+        }
+    }
+    return d;
+}
 
 Foam::label Foam::demCloud::nParticlesGlobal() const
 {

@@ -173,6 +173,11 @@ class demCloud
         //  if the time has no cloud and the case has an 'injection')
         void readParticles();
 
+        //- The largest diameter of the species in use (with particles on any
+        //  processor, or injected) and of the particles read, set in the
+        //  system; logs the species left out. 0 if none is in use
+        scalar setSizeDiameter();
+
         //- The contacts recorded in this step into
         //  postProcessing/demContacts/<time>/contacts[.processorN].dat
         void writeContacts() const;

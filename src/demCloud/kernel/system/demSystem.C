@@ -33,6 +33,11 @@ void Foam::dem::demSettings::validate() const
         throw parameterError("skin", skin, "[0, inf) (0: skinFactor times the largest diameter)",
             "DEM settings");
     }
+    if (!std::isfinite(sizeDiameter) || sizeDiameter < 0)
+    {
+        throw parameterError("sizeDiameter", sizeDiameter,
+            "[0, inf) (0: the largest diameter of the species and particles)", "DEM settings");
+    }
     if (skin <= 0 && (!std::isfinite(skinFactor) || !(skinFactor > 0)))
     {
         throw parameterError("skinFactor", skinFactor, "> 0 (or give skin > 0)", "DEM settings");
@@ -151,6 +156,16 @@ void Foam::dem::demSystem::sortByOrderKey()
     needRebuild_ = true;
 }
 
+void Foam::dem::demSystem::setSizeDiameter(double d)
+{
+    if (!std::isfinite(d) || d < 0)
+    {
+        throw parameterError("sizeDiameter", d,
+            "[0, inf) (0: the largest diameter of the species and particles)", "DEM settings");
+    }
+    settings_.sizeDiameter = d;
+}
+
 void Foam::dem::demSystem::reorderStorage(const std::vector<std::size_t>& perm)
 {
     const std::size_t N = particles_.size();
@@ -168,8 +183,8 @@ void Foam::dem::demSystem::reorderStorage(const std::vector<std::size_t>& perm)
 void Foam::dem::demSystem::setOrderKeys()
 {
     if (!settings_.spatialSumOrder) return;
-    double h = 0;
-    for (int s = 0; s < table_.nSpecies(); ++s)
+    double h = settings_.sizeDiameter;
+    for (int s = 0; s < table_.nSpecies() && !(h > 0); ++s)
     {
         h = std::max(h, table_.species(s).diameter);
     }
@@ -263,9 +278,12 @@ const Foam::dem::stabilityReport& Foam::dem::demSystem::initialise
     bool restartForces
 )
 {
-    double dmax = 0;
-    for (int s = 0; s < table_.nSpecies(); ++s) dmax = std::max(dmax, table_.species(s).dMax());
-    for (double r : particles_.radius) dmax = std::max(dmax, 2*r);
+    double dmax = settings_.sizeDiameter;
+    if (!(dmax > 0))
+    {
+        for (int s = 0; s < table_.nSpecies(); ++s) dmax = std::max(dmax, table_.species(s).dMax());
+        for (double r : particles_.radius) dmax = std::max(dmax, 2*r);
+    }
     skin_ = settings_.skin > 0 ? settings_.skin : settings_.skinFactor*dmax;
 
     std::vector<int> mats;

@@ -49,6 +49,13 @@ struct demSettings
     vec3 gravity = vec3(0, 0, -9.81);
     double skin = 0;               //!< absolute [m]; <= 0: skinFactor*d_max
     double skinFactor = 0.1;
+    //- The largest diameter of the particles a run can hold [m] (the cloud
+    //  sets it from the species in use: those with particles or an
+    //  injection); it scales the skin (skinFactor) and the spatial order's
+    //  cells, so that a species listed but never used (a 6.4 mm bead beside
+    //  0.7 mm ones) does not widen every list. <= 0: the largest of the
+    //  species table and of the particles
+    double sizeDiameter = 0;
     double timeStepRatio = 10;     //!< require dt <= t_c,min/ratio
     bool autoSubStep = false;      //!< sub-step instead of refusing dt
     double fluidDensity = 0;       //!< buoyancy: F_B = -rho_f V g
@@ -249,7 +256,7 @@ public:
     //  particles before the ghosts); rebuilds the lists at the next step
     void sortByOrderKey();
     //- Spatial order keys from the positions now (spatialSumOrder): cells of
-    //  the largest diameter of the species table, 10 bits per direction (z
+    //  sizeDiameter (<= 0: the largest diameter of the species table), 10 bits per direction (z
     //  slowest, periodic in 1024 cells); call at the same step everywhere
     //  (all processors, a restarted run), e.g. every n fluid steps. Takes
     //  effect at the next list build, which it requests
@@ -263,6 +270,10 @@ public:
     //- Parallel hooks, called between drift and forces every step (the
     //  object is not owned; nullptr: serial)
     void setExchange(demExchange* e) { exchange_ = e; }
+
+    //- demSettings::sizeDiameter, known once the particles are read (before
+    //  initialise; throws parameterError unless finite and >= 0)
+    void setSizeDiameter(double d);
 
     //- Contact springs of every particle (index = storage index): pair
     //  records appear for both partners
