@@ -81,6 +81,12 @@ set_tests_properties(demParticleFoam.rollingDecomposedEqualsSerial.np4
 add_test(NAME demParticleFoam.rollingRestartContinues.np2 COMMAND bash "${dir}/cloud/restart.sh" 2)
 set_tests_properties(demParticleFoam.rollingRestartContinues.np2
     PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600 ENVIRONMENT "DEM_ROLLING=epsd;END=0.3;END2=0.3;DEM_SUM_ORDER=spatial")
+# The skin, the halo and the spatial order's cells follow the species in use (a listed species
+# without particles or injection is left out), serially and on 2 processors
+add_test(NAME demParticleFoam.speciesInUse COMMAND bash "${dir}/cloud/speciesInUse.sh")
+set_tests_properties(demParticleFoam.speciesInUse PROPERTIES LABELS case TIMEOUT 600)
+add_test(NAME demParticleFoam.speciesInUse.np2 COMMAND bash "${dir}/cloud/speciesInUse.sh" 2)
+set_tests_properties(demParticleFoam.speciesInUse.np2 PROPERTIES LABELS parallel PROCESSORS 2 TIMEOUT 600)
 # The progress table of the solver log (one aligned row per write), serial and on 2 processors
 add_test(NAME demParticleFoam.progressTable COMMAND bash "${dir}/cloud/progressTable.sh")
 set_tests_properties(demParticleFoam.progressTable PROPERTIES LABELS case TIMEOUT 300)

@@ -320,6 +320,54 @@ TEST(DemStability, NegativeSkinIsRefused)
     }
 }
 
+// The skin is skinFactor times the largest diameter in use (sizeDiameter, set by
+// the cloud from the species with particles or an injection), not of every
+// species listed: a 6.4 mm species beside 0.7 mm beads would widen every list
+// ninefold. Unset, the largest of the table and the particles, as before; the
+// results do not depend on it (the pair sums' order is the partner ids')
+TEST(DemStability, SkinFollowsTheSizeDiameterInUse)
+{
+    demSpeciesTable t = linearTable(1e5);
+    speciesParams big = glass();
+    big.name = "big";
+    big.diameter = 0.064;
+    big.kn = 1e5;
+    t.addSpecies(big);
+    t.build();
+    const auto run = [&t](double sizeDiameter, double& skin)
+    {
+        demSettings set;
+        set.skinFactor = 0.1;
+        demSystem sys(t, set);
+        sys.setSizeDiameter(sizeDiameter);
+        sys.walls().addPlane(vec3::Zero(), vec3::UnitZ(), 0);
+        // a small column of the listed species 0 only (glass(): d 0.01 m)
+        for (int k = 0; k < 6; ++k)
+        {
+            sys.addParticle(k + 1, 0, 0.005, vec3(1e-3*k, 0, 0.006 + 0.0105*k));
+        }
+        sys.initialise(1e-5);
+        for (int k = 0; k < 10000; ++k) sys.step();
+        skin = sys.skin();
+        return sys.particles().x;
+    };
+    double skinAll = 0, skinInUse = 0;
+    const auto xAll = run(0, skinAll);
+    const auto xInUse = run(0.01, skinInUse);
+    EXPECT_DOUBLE_EQ(skinAll, 0.1*0.064);
+    EXPECT_DOUBLE_EQ(skinInUse, 0.1*0.01);
+    ASSERT_EQ(xAll.size(), xInUse.size());
+    for (std::size_t i = 0; i < xAll.size(); ++i)
+    {
+        EXPECT_EQ(xAll[i], xInUse[i]) << "particle " << i;
+    }
+    // the column has settled onto the floor: the contacts were there
+    EXPECT_LT(xInUse[0][2], 0.005);
+    demSystem sys(t, demSettings{});
+    EXPECT_THROW(sys.setSizeDiameter(-1e-3), parameterError);
+    EXPECT_THROW(sys.setSizeDiameter(std::nan("")), parameterError);
+}
+
 // A contact too soft for the impact: the centre would reach the wall (overlap
 // = radius) and, a little later, leave the wall's candidates and the domain
 // unseen. The step stops with the particle and the cure; an impact the

@@ -491,7 +491,8 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
         Info<< "demCloud " << cloudName_ << ": " << nParticlesGlobal()
             << " particles, " << species_.size() << " species, "
             << system_->walls().size() << " walls, contact model "
-            << system_->settings().contactModel.c_str() << nl
+            << system_->settings().contactModel.c_str() << ", Verlet skin "
+            << system_->skin() << " m" << nl
             << system_->species().summary().c_str() << nl
             << r.summary().c_str() << endl;
     }

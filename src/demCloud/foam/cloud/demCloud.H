@@ -25,10 +25,14 @@ Description
                                           // of timeSteps; no: the DEM step is
                                           // deltaT/ceil(deltaT/timeStep)
     skinFactor      0.1;                  // Verlet skin / largest diameter
+                                          // in use (species with particles
+                                          // or an injection; the others are
+                                          // left out and named in the log)
     characteristicVelocity 1;             // [m/s] for kn from E and Hertz t_c
     fluidDensity    0;                    // [kg/m3] buoyancy (0: none)
     haloWidth       0.0073;               // parallel ghost range [m], at least
-                                          // largest diameter + skin (default)
+                                          // largest diameter in use + skin
+                                          // (default)
     checkParticlesEveryStep no;           // parallel: verify count, mass and
                                           // ids every DEM step (else at rebuilds)
     species { ... }                       // demSpeciesDict.H
