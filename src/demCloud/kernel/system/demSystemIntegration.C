@@ -174,13 +174,15 @@ double halfKickDrift
 // The end-of-step velocities of every particle (ghosts included) predicted
 // again after the exchange: ghosts carry their owner's half-kicked velocity
 // and old force, so the same expression as on the owner gives bit-identical
-// dashpots
+// dashpots. ghostsOnly: between the exchange's rebuilds only the ghosts were
+// refreshed; the owned particles keep halfKickDrift's predictions (the same
+// expressions, so the same bits)
 template<bool Drag>
 void predictEnd
 (
     const Foam::dem::demParticles& P, Foam::dem::vec3* __restrict vEnd,
     Foam::dem::vec3* __restrict wEnd, Foam::dem::kickFactorMemo* __restrict kv0,
-    Foam::dem::kickFactorMemo* __restrict kw0, double h
+    Foam::dem::kickFactorMemo* __restrict kw0, double h, bool ghostsOnly
 )
 {
     using Foam::dem::vec3;
@@ -191,8 +193,10 @@ void predictEnd
     const vec3* __restrict t = P.torque.data();
     const double* __restrict m = P.mass.data();
     const double* __restrict I = P.inertia.data();
+    const unsigned char* __restrict ghost = P.ghost.data();
     for (std::size_t i = 0; i < M; ++i)
     {
+        if (ghostsOnly && !ghost[i]) continue;
         if (Drag)
         {
             vEnd[i] = v[i] + kick(P, i, memoKickFactor(kv0[i], h, m[i], P.dragCoeff[i]));
@@ -311,24 +315,28 @@ void Foam::dem::demSystem::substep()
             exchange_->update(*this);
         }
     }
+    bool rebuilt = false;
     if (needBuild || needRebuild_ || x0_.size() != P.size())
     {
         rebuild();
+        rebuilt = true;
     }
     if (exchange_ || vEnd_.size() != P.size())
     {
         // particles migrated / ghosts refreshed: predict again (f, torque
-        // travel with the particles)
+        // travel with the particles); between rebuilds the ghosts only
+        const bool ghostsOnly = exchange_ && !needBuild && !rebuilt && vEnd_.size() == P.size();
         vEnd_.resize(P.size());
         wEnd_.resize(P.size());
         if (drag || anyFluidDrag(P))
         {
             sizeKickMemo();
-            predictEnd<true>(P, vEnd_.data(), wEnd_.data(), kickV_.data(), kickW_.data(), h);
+            predictEnd<true>(P, vEnd_.data(), wEnd_.data(), kickV_.data(), kickW_.data(), h,
+                ghostsOnly);
         }
         else
         {
-            predictEnd<false>(P, vEnd_.data(), wEnd_.data(), nullptr, nullptr, h);
+            predictEnd<false>(P, vEnd_.data(), wEnd_.data(), nullptr, nullptr, h, ghostsOnly);
         }
     }
     computeForces(dt);
