@@ -609,7 +609,8 @@ Foam::scalar Foam::demCloud::setSizeDiameter()
         {
             Info<< "demCloud " << cloudName_ << ": species " << unused
                 << " without particles or injection: the Verlet skin, the halo "
-                << "and the search cells follow the largest diameter in use, "
+                << "and the spatial order's cells follow the largest diameter "
+                << "in use, "
                 << d << " m" << endl;
         }
     }

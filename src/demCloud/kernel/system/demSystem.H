@@ -256,10 +256,10 @@ public:
     //  particles before the ghosts); rebuilds the lists at the next step
     void sortByOrderKey();
     //- Spatial order keys from the positions now (spatialSumOrder): cells of
-    //  sizeDiameter (<= 0: the largest diameter of the species table), 10 bits per direction (z
-    //  slowest, periodic in 1024 cells); call at the same step everywhere
-    //  (all processors, a restarted run), e.g. every n fluid steps. Takes
-    //  effect at the next list build, which it requests
+    //  sizeDiameter (<= 0: the largest diameter of the species table), 10
+    //  bits per direction (z slowest, periodic in 1024 cells); call at the
+    //  same step everywhere (all processors, a restarted run), e.g. every n
+    //  fluid steps. Takes effect at the next list build, which it requests
     void setOrderKeys();
 
     //- Stability analysis + dt check, initial overlap check, first forces
