@@ -32,6 +32,32 @@ skinIs()   # log, expected skin [m]: the log's 'Verlet skin' to 1e-12 relative
     "$DEM_PYTHON" -c "import sys; sys.exit(0 if abs(float('${v:-nan}') - $2) <= 1e-12*$2 else 1)" \
         || { echo "FAIL: Verlet skin ${v:-none} in $1, expected $2"; exit 1; }
 }
+sameClouds()   # case-a case-b label fields...: the clouds at $end bitwise equal field by field
+{              # (sorted by origId), and the particles moved (case a's time 0 to $end)
+    local a=$1 b=$2 label=$3; shift 3
+    "$DEM_PYTHON" - "$a" "$b" "$end" "$label" "$@" <<'PY'
+import sys, os
+sys.path.insert(0, os.path.join(os.environ["DEM_PROJECT_DIR"], "tests", "tools"))
+import numpy as np
+from foamFieldIO import read_cloud_field
+a, b, t, label, fields = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5:]
+def cloud(case, time):
+    d = f"{case}/{time}/lagrangian/demCloud"
+    ids = read_cloud_field(f"{d}/origId").astype(int)
+    o = np.argsort(ids)
+    return ids[o], {f: np.asarray(read_cloud_field(f"{d}/{f}"))[o] for f in fields if time != "0" or f == "x"}
+ia, fa = cloud(a, t)
+ib, fb = cloud(b, t)
+moved = np.linalg.norm(fa["x"] - cloud(a, "0")[1]["x"], axis=1).max()
+ok = len(ia) == 300 and np.array_equal(ia, ib) and moved > 1e-3
+diffs = {f: float(np.abs(fa[f] - fb[f]).max()) if ok else float("nan") for f in fields}
+print(f"{label}: " + ", ".join(f"max |d{f}| {d:.3e}" for f, d in diffs.items())
+      + f" (particles moved up to {moved*1e3:.1f} mm)")
+ok = ok and all(d == 0.0 for d in diffs.values())
+print("PASS" if ok else "FAIL")
+sys.exit(0 if ok else 1)
+PY
+}
 prepare()   # case
 {
     runIn "$1" blockMesh
@@ -53,28 +79,7 @@ grep -q "species 1(N9) without particles or injection: .* largest diameter in us
 skinIs "$log" 0.00033
 echo "unused N9 left out: skin 0.00033 m"
 
-"$DEM_PYTHON" - "$work/plain" "$work/unused" $end <<'PY'
-import sys, os
-sys.path.insert(0, os.path.join(os.environ["DEM_PROJECT_DIR"], "tests", "tools"))
-import numpy as np
-from foamFieldIO import read_cloud_field
-def cloud(case, t):
-    d = f"{case}/{t}/lagrangian/demCloud"
-    ids = read_cloud_field(f"{d}/origId").astype(int)
-    o = np.argsort(ids)
-    return ids[o], read_cloud_field(f"{d}/x")[o], read_cloud_field(f"{d}/U")[o]
-a, b = cloud(sys.argv[1], sys.argv[3]), cloud(sys.argv[2], sys.argv[3])
-x0 = cloud(sys.argv[1], "0")[1]
-moved = np.linalg.norm(a[1] - x0, axis=1).max()
-ok = len(a[0]) == 300 and np.array_equal(a[0], b[0]) and moved > 1e-3
-dx = np.abs(a[1] - b[1]).max() if ok else float("nan")
-du = np.abs(a[2] - b[2]).max() if ok else float("nan")
-print(f"with and without the unused N9: max |dx| {dx:.3e} m, max |dU| {du:.3e} m/s "
-      f"(particles moved up to {moved*1e3:.1f} mm)")
-ok = ok and dx == 0.0 and du == 0.0
-print("PASS" if ok else "FAIL")
-sys.exit(0 if ok else 1)
-PY
+sameClouds "$work/plain" "$work/unused" "with and without the unused N9" x U
 
 # an injected species is in use from the start, before any of its particles arrives
 demBoxCase "$work/injected" 0.002 0.002
@@ -110,21 +115,4 @@ runIn "$work/parallel" reconstructPar -latestTime
 grep -q "halo width 0.00363" "$work/parallel/log.demParticleFoam" \
     || { echo "FAIL: halo not 3.3 mm + skin:"; grep 'halo' "$work/parallel/log.demParticleFoam"; exit 1; }
 echo "halo width 0.00363 m on $np processors"
-"$DEM_PYTHON" - "$work/unusedSpatial" "$work/parallel" $end <<'PY'
-import sys, os
-sys.path.insert(0, os.path.join(os.environ["DEM_PROJECT_DIR"], "tests", "tools"))
-import numpy as np
-from foamFieldIO import read_cloud_field
-def cloud(case, t):
-    d = f"{case}/{t}/lagrangian/demCloud"
-    ids = read_cloud_field(f"{d}/origId").astype(int)
-    o = np.argsort(ids)
-    return ids[o], read_cloud_field(f"{d}/x")[o], read_cloud_field(f"{d}/orderKey").astype(int)[o]
-s, p = cloud(sys.argv[1], sys.argv[3]), cloud(sys.argv[2], sys.argv[3])
-ok = np.array_equal(s[0], p[0]) and np.array_equal(s[2], p[2])
-dx = np.abs(s[1] - p[1]).max() if ok else float("nan")
-print(f"spatial order, serial against decomposed: max |dx| {dx:.3e} m, keys equal: {ok}")
-ok = ok and dx == 0.0
-print("PASS" if ok else "FAIL")
-sys.exit(0 if ok else 1)
-PY
+sameClouds "$work/unusedSpatial" "$work/parallel" "spatial order, serial against decomposed" x U orderKey
