@@ -378,7 +378,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
             new demRateInjection(mesh_, dict_, cloudName_, species_, *system_)
         );
     }
-    const scalar dInUse = setSizeDiameter();
+    setSizeDiameter();
 
     if (dict_.found("contactOutput"))
     {
@@ -442,13 +442,10 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
 
     if (Pstream::parRun())
     {
-        scalar dMax = dInUse;
-        if (!(dMax > 0))
-        {
-            for (const auto& sp : species_) dMax = max(dMax, sp.dMax());
-        }
-        const dem::demSettings& set = system_->settings();
-        const scalar skin = set.skin > 0 ? set.skin : set.skinFactor*dMax;
+        // the kernel's own rule (the particles are read, none is a ghost
+        // yet; with no species in use there are no particles either)
+        const scalar dMax = system_->sizeDiameter();
+        const scalar skin = system_->verletSkin();
         const scalar minHalo = dMax + skin;
         const scalar halo = dict_.getOrDefault<scalar>("haloWidth", minHalo);
         if (halo < minHalo*(1 - 1e-12))
@@ -565,7 +562,7 @@ void Foam::demCloud::writeFrames(bool start)
 }
 
 
-Foam::scalar Foam::demCloud::setSizeDiameter()
+void Foam::demCloud::setSizeDiameter()
 {
     // counts per species over all processors; an injected species counts as
     // used from the start (its particles may arrive at any step)
@@ -614,7 +611,6 @@ Foam::scalar Foam::demCloud::setSizeDiameter()
                 << d << " m" << endl;
         }
     }
-    return d;
 }
 
 Foam::label Foam::demCloud::nParticlesGlobal() const

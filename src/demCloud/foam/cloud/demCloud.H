@@ -179,8 +179,8 @@ class demCloud
 
         //- The largest diameter of the species in use (with particles on any
         //  processor, or injected) and of the particles read, set in the
-        //  system; logs the species left out. 0 if none is in use
-        scalar setSizeDiameter();
+        //  system; logs the species left out. Unset if none is in use
+        void setSizeDiameter();
 
         //- The contacts recorded in this step into
         //  postProcessing/demContacts/<time>/contacts[.processorN].dat

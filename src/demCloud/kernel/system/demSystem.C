@@ -166,6 +166,22 @@ void Foam::dem::demSystem::setSizeDiameter(double d)
     settings_.sizeDiameter = d;
 }
 
+double Foam::dem::demSystem::sizeDiameter() const
+{
+    double d = settings_.sizeDiameter;
+    if (!(d > 0))
+    {
+        for (int s = 0; s < table_.nSpecies(); ++s) d = std::max(d, table_.species(s).dMax());
+        for (double r : particles_.radius) d = std::max(d, 2*r);
+    }
+    return d;
+}
+
+double Foam::dem::demSystem::verletSkin() const
+{
+    return settings_.skin > 0 ? settings_.skin : settings_.skinFactor*sizeDiameter();
+}
+
 void Foam::dem::demSystem::reorderStorage(const std::vector<std::size_t>& perm)
 {
     const std::size_t N = particles_.size();
@@ -278,13 +294,7 @@ const Foam::dem::stabilityReport& Foam::dem::demSystem::initialise
     bool restartForces
 )
 {
-    double dmax = settings_.sizeDiameter;
-    if (!(dmax > 0))
-    {
-        for (int s = 0; s < table_.nSpecies(); ++s) dmax = std::max(dmax, table_.species(s).dMax());
-        for (double r : particles_.radius) dmax = std::max(dmax, 2*r);
-    }
-    skin_ = settings_.skin > 0 ? settings_.skin : settings_.skinFactor*dmax;
+    skin_ = verletSkin();
 
     std::vector<int> mats;
     for (const auto& w : walls_.planes) mats.push_back(w.material);

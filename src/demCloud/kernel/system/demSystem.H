@@ -275,6 +275,16 @@ public:
     //  initialise; throws parameterError unless finite and >= 0)
     void setSizeDiameter(double d);
 
+    //- The diameter the skin and the order keys' cells follow:
+    //  demSettings::sizeDiameter, or if unset the largest of the species
+    //  table and of the particles held here
+    double sizeDiameter() const;
+
+    //- The Verlet skin the lists will use: demSettings::skin, or skinFactor
+    //  times sizeDiameter() (initialise sets skin() to it; the parallel
+    //  layer sizes its halo with it before)
+    double verletSkin() const;
+
     //- Contact springs of every particle (index = storage index): pair
     //  records appear for both partners
     void historyByParticle(std::vector<std::vector<historyRecord>>& out) const;
