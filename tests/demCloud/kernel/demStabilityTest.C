@@ -368,6 +368,86 @@ TEST(DemStability, SkinFollowsTheSizeDiameterInUse)
     EXPECT_THROW(sys.setSizeDiameter(std::nan("")), parameterError);
 }
 
+// A species listed but not in use (no particles, no injection: the cloud
+// marks it) has no contacts to resolve: its pairs leave the time-step check,
+// so 2 mm fines beside a bed of 10 mm beads do not set the beads' sub-steps.
+TEST(DemStability, SubStepsFollowTheSpeciesInUse)
+{
+    demSpeciesTable t;
+    speciesParams fines = glass(0.002);
+    fines.name = "fines";
+    t.addSpecies(glass(0.01));
+    t.addSpecies(fines);
+    t.addWallMaterial(steel());
+    demSpeciesTable beadsOnly;
+    beadsOnly.addSpecies(glass(0.01));
+    beadsOnly.addWallMaterial(steel());
+    t.build();
+    beadsOnly.build();
+    const double dtBeads = analyseStability(beadsOnly, contactModelType::hertzMindlin, 10).dtMax;
+    const double dtAll = analyseStability(t, contactModelType::hertzMindlin, 10).dtMax;
+    ASSERT_LT(dtAll, 0.5*dtBeads) << "the fines must be the stiffest pair for this test";
+    const auto run = [](const demSpeciesTable& table, std::vector<bool> used, double dt,
+                        int& nSub, std::vector<vec3>& x)
+    {
+        demSettings set;
+        set.contactModel = "hertzMindlin";
+        set.autoSubStep = true;
+        demSystem sys(table, set);
+        const bool finesLeftOut = used.size() == 2 && used[0] && !used[1];
+        if (!used.empty()) sys.setSpeciesInUse(used);
+        sys.walls().addPlane(vec3::Zero(), vec3::UnitZ(), 0);
+        for (int k = 0; k < 6; ++k)
+        {
+            sys.addParticle(k + 1, 0, 0.005, vec3(1e-3*k, 0, 0.006 + 0.0105*k));
+        }
+        const stabilityReport& r = sys.initialise(dt);
+        nSub = r.nSubSteps;
+        for (const auto& e : r.entries)
+        {
+            if (!finesLeftOut) break;
+            EXPECT_EQ(e.pair.find("fines"), std::string::npos)
+                << "pair " << e.pair << " of an unused species checked";
+        }
+        for (int k = 0; k < 3000; ++k) sys.step();
+        x = sys.particles().x;
+    };
+    // a step of 2.5 beads' limits: 3 sub-steps for the beads, more with the fines
+    const double dt = 2.5*dtBeads;
+    int nBeads = 0, nUsed = 0;
+    std::vector<vec3> xBeads, xUsed;
+    run(beadsOnly, {}, dt, nBeads, xBeads);
+    run(t, {true, false}, dt, nUsed, xUsed);
+    EXPECT_EQ(nBeads, 3);
+    EXPECT_EQ(nUsed, nBeads);
+    ASSERT_EQ(xBeads.size(), xUsed.size());
+    for (std::size_t i = 0; i < xBeads.size(); ++i)
+    {
+        EXPECT_EQ(xBeads[i], xUsed[i]) << "particle " << i;
+    }
+    EXPECT_LT(xUsed[0][2], 0.006) << "the column fell onto the floor";
+    // every species in use, or none marked: the fines count
+    const int nFines = int(std::ceil(dt/dtAll*(1 - 1e-12)));
+    for (const std::vector<bool>& used :
+         {std::vector<bool>{true, true}, std::vector<bool>{false, false}})
+    {
+        int n = 0;
+        std::vector<vec3> x;
+        run(t, used, dt, n, x);
+        EXPECT_EQ(n, nFines);
+    }
+    // without sub-steps: refused with the fines, accepted without them
+    demSettings fixed;
+    fixed.contactModel = "hertzMindlin";
+    demSystem all(t, fixed), used(t, fixed);
+    all.walls().addPlane(vec3::Zero(), vec3::UnitZ(), 0);
+    used.walls().addPlane(vec3::Zero(), vec3::UnitZ(), 0);
+    used.setSpeciesInUse({true, false});
+    EXPECT_THROW(all.initialise(0.9*dtBeads), stabilityError);
+    EXPECT_NO_THROW(used.initialise(0.9*dtBeads));
+    EXPECT_THROW(used.setSpeciesInUse({true}), parameterError);
+}
+
 // A contact too soft for the impact: the centre would reach the wall (overlap
 // = radius) and, a little later, leave the wall's candidates and the domain
 // unseen. The step stops with the particle and the cure; an impact the

@@ -6,8 +6,11 @@
 #     case     H-N3A3 | H-N6A3 | I-N3A3 | I-N6A3 | H-N6A3-air (demPimpleFoam, one-way, in air)
 #     seed     demInsertParticles' insertion/seed
 #     variant  base (default) | wallMu0.1 | wallMu0.8 | wallE0.5 | rolling | hertz
-#              | fineSteps (sub-steps for t_c/20 instead of t_c/10: 6 instead of 3 per 1e-5 s)
-#              | noSubSteps (the reference's dt = 1e-5 s as it stands: 4.6 steps per contact)
+#              | fineSteps (sub-steps for t_c/20 instead of t_c/10: 5 instead of 3 per 1e-5 s
+#                in the N3 cases, 3 instead of 2 in the N6 cases, whose shortest contact in
+#                use is A3-A3)
+#              | noSubSteps (the reference's dt = 1e-5 s as it stands: 4.6 steps per N3-N3
+#                contact, 8.2 per A3-A3 contact)
 #     revolutions after the 0.5 s settling (default 100); calling again with more
 #     revolutions continues the run from its last written time
 #   runLong.sh <case> <seed> [variant] [revolutions] pathlines

@@ -378,7 +378,7 @@ Foam::demCloud::demCloud(const fvMesh& mesh)
             new demRateInjection(mesh_, dict_, cloudName_, species_, *system_)
         );
     }
-    setSizeDiameter();
+    setSpeciesInUse();
 
     if (dict_.found("contactOutput"))
     {
@@ -562,7 +562,7 @@ void Foam::demCloud::writeFrames(bool start)
 }
 
 
-void Foam::demCloud::setSizeDiameter()
+void Foam::demCloud::setSpeciesInUse()
 {
     // counts per species over all processors; an injected species counts as
     // used from the start (its particles may arrive at any step)
@@ -587,11 +587,13 @@ void Foam::demCloud::setSizeDiameter()
     }
     scalar d = 0;
     wordList unused;
+    std::vector<bool> used(species_.size(), false);
     forAll(count, s)
     {
         if (count[s] > 0)
         {
             d = max(d, species_[s].dMax());
+            used[s] = true;
         }
         else
         {
@@ -602,10 +604,12 @@ void Foam::demCloud::setSizeDiameter()
     {
         d = max(d, dParticles);
         system_->setSizeDiameter(d);
+        system_->setSpeciesInUse(used);
         if (unused.size())
         {
             Info<< "demCloud " << cloudName_ << ": species " << unused
-                << " without particles or injection: the Verlet skin, the halo "
+                << " without particles or injection: the time-step check "
+                << "leaves out their pairs; the Verlet skin, the halo "
                 << "and the spatial order's cells follow the largest diameter "
                 << "in use, "
                 << d << " m" << endl;

@@ -177,10 +177,12 @@ class demCloud
         //  if the time has no cloud and the case has an 'injection')
         void readParticles();
 
-        //- The largest diameter of the species in use (with particles on any
-        //  processor, or injected) and of the particles read, set in the
-        //  system; logs the species left out. Unset if none is in use
-        void setSizeDiameter();
+        //- The species in use (with particles on any processor, or
+        //  injected) into the system: the set whose pairs the time-step
+        //  check resolves, and the largest of their diameters and of the
+        //  particles read (the skin, the halo, the spatial order's cells);
+        //  logs the species left out. Unset if none is in use
+        void setSpeciesInUse();
 
         //- The contacts recorded in this step into
         //  postProcessing/demContacts/<time>/contacts[.processorN].dat

@@ -5,6 +5,7 @@
 #include "demStability.H"
 #include "demErrors.H"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -87,7 +88,8 @@ Foam::dem::stabilityReport Foam::dem::analyseStability
     contactModelType model,
     double ratio,
     const std::vector<int>& wallMaterialsUsed,
-    double coordinationNumber
+    double coordinationNumber,
+    const std::vector<bool>& speciesUsed
 )
 {
     if (!std::isfinite(ratio) || !(ratio >= 1))
@@ -119,16 +121,30 @@ Foam::dem::stabilityReport Foam::dem::analyseStability
             r.stabModeMin = lim.second;
         }
     };
+    if (!speciesUsed.empty() && int(speciesUsed.size()) != nS)
+    {
+        throw parameterError("speciesInUse", double(speciesUsed.size()),
+            "one entry per species (" + std::to_string(nS) + ")", "stability");
+    }
+    const bool anyUsed =
+        std::find(speciesUsed.begin(), speciesUsed.end(), true) != speciesUsed.end();
+    const auto inUse = [&](int i) { return !anyUsed || speciesUsed[std::size_t(i)]; };
     for (int i = 0; i < nS; ++i)
     {
-        for (int j = i; j < nS; ++j) consider(table.pair(i, j));
+        for (int j = i; j < nS; ++j)
+        {
+            if (inUse(i) && inUse(j)) consider(table.pair(i, j));
+        }
     }
     for (int w = 0; w < table.nWallMaterials(); ++w)
     {
         bool used = wallMaterialsUsed.empty();
         for (int u : wallMaterialsUsed) used = used || u == w;
         if (!used) continue;
-        for (int i = 0; i < nS; ++i) consider(table.wallPair(w, i));
+        for (int i = 0; i < nS; ++i)
+        {
+            if (inUse(i)) consider(table.wallPair(w, i));
+        }
     }
     r.dtMax = std::min(r.tcMin/ratio, r.dtStabMin);
     return r;

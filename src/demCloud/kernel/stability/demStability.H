@@ -67,14 +67,18 @@ struct stabilityReport
     std::string summary() const;
 };
 
-//- Analyse; with wallMaterialsUsed empty all wall materials count
+//- Analyse the pairs that can touch: with wallMaterialsUsed empty all wall
+//  materials count; with speciesUsed empty (or naming none) all species
+//  count, else only the pairs of species marked true (a species listed but
+//  without particles or injection has no contacts to resolve)
 stabilityReport analyseStability
 (
     const demSpeciesTable& table,
     contactModelType model,
     double ratio,
     const std::vector<int>& wallMaterialsUsed = std::vector<int>(),
-    double coordinationNumber = 1
+    double coordinationNumber = 1,
+    const std::vector<bool>& speciesUsed = std::vector<bool>()
 );
 
 //- Stability limit of velocity Verlet with an explicit dashpot for a mode

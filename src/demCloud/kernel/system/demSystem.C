@@ -166,6 +166,17 @@ void Foam::dem::demSystem::setSizeDiameter(double d)
     settings_.sizeDiameter = d;
 }
 
+void Foam::dem::demSystem::setSpeciesInUse(std::vector<bool> used)
+{
+    if (int(used.size()) != table_.nSpecies())
+    {
+        throw parameterError("speciesInUse", double(used.size()),
+            "one entry per species (" + std::to_string(table_.nSpecies()) + ")",
+            "DEM settings");
+    }
+    settings_.speciesInUse = std::move(used);
+}
+
 double Foam::dem::demSystem::sizeDiameter() const
 {
     double d = settings_.sizeDiameter;
@@ -309,7 +320,8 @@ const Foam::dem::stabilityReport& Foam::dem::demSystem::initialise
         }
     }
     report_ = analyseStability(table_, model_, settings_.timeStepRatio,
-        mats.empty() ? std::vector<int>{-1} : mats, settings_.coordinationNumber);
+        mats.empty() ? std::vector<int>{-1} : mats, settings_.coordinationNumber,
+        settings_.speciesInUse);
     checkTimeStep(report_, dt, settings_.autoSubStep);
     dt_ = dt;
     dtSub_ = dt/report_.nSubSteps;

@@ -56,6 +56,11 @@ struct demSettings
     //  0.7 mm ones) does not widen every list. <= 0: the largest of the
     //  species table and of the particles
     double sizeDiameter = 0;
+    //- The species a run can hold particles of (index: species; the cloud
+    //  sets it with sizeDiameter): the time-step check resolves only their
+    //  pairs (a 1 mm species listed but never used would otherwise set the
+    //  sub-steps of a 3 mm bed). Empty, or none true: every species
+    std::vector<bool> speciesInUse;
     double timeStepRatio = 10;     //!< require dt <= t_c,min/ratio
     bool autoSubStep = false;      //!< sub-step instead of refusing dt
     double fluidDensity = 0;       //!< buoyancy: F_B = -rho_f V g
@@ -274,6 +279,10 @@ public:
     //- demSettings::sizeDiameter, known once the particles are read (before
     //  initialise; throws parameterError unless finite and >= 0)
     void setSizeDiameter(double d);
+
+    //- demSettings::speciesInUse, known once the particles are read (before
+    //  initialise; throws parameterError unless one entry per species)
+    void setSpeciesInUse(std::vector<bool> used);
 
     //- The diameter the skin and the order keys' cells follow:
     //  demSettings::sizeDiameter, or if unset the largest of the species

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Case test (issue 10): the Verlet skin, the halo and the spatial order's cells follow the
-# largest diameter of the species in use (particles on any processor, or an injection), not
-# of every species the dictionary lists. The demBox fixture (N3 and A3, d 3.3 mm) with a
-# third species N9 (d 9 mm) that has no particles:
-#   - the log names N9 as left out, and the skin is 0.1 x 3.3 mm (not 0.1 x 9 mm);
+# Case test (issue 10): the Verlet skin, the halo, the spatial order's cells and the
+# time-step check follow the species in use (particles on any processor, or an injection),
+# not every species the dictionary lists. The demBox fixture (N3 and A3, d 3.3 mm) with a
+# third species N9 (d 9 mm, a thousand times stiffer: its pairs are the shortest contacts)
+# that has no particles:
+#   - the log names N9 as left out, the skin is 0.1 x 3.3 mm (not 0.1 x 9 mm), and the
+#     sub-steps are the fixture's (N9's pairs would need several times more);
 #   - the run is bitwise equal to the fixture without N9 (id order: the results do not
-#     depend on the skin);
-#   - with an injection of N9 the species is in use from the start: skin 0.1 x 9 mm;
+#     depend on the skin; a different sub-step would change every bit);
+#   - with an injection of N9 the species is in use from the start: skin 0.1 x 9 mm, and
+#     the sub-steps resolve N9's pairs;
 #   - with N > 1: the halo width is 3.3 mm + skin, and the decomposed run in the spatial
 #     order (whose cells are the diameter in use: the processors must agree on it) is
 #     bitwise equal to the serial one.
@@ -22,7 +25,7 @@ end=0.05
 
 addN9()   # case: a third species, 9 mm, listed but not inserted (the repeated 'species'
 {         # dictionary merges into the fixture's: N3, A3, N9)
-    printf '%s\n' 'species { N9 { diameter 9e-3; density 1140; E 5.0e4; kn 5.0e4; nu 0.46; e 0.77; mu 0.4; } }' \
+    printf '%s\n' 'species { N9 { diameter 9e-3; density 1140; E 5.0e4; kn 5.0e7; nu 0.46; e 0.77; mu 0.4; } }' \
         >> "$1/constant/demCloudProperties"
 }
 skinIs()   # log, expected skin [m]: the log's 'Verlet skin' to 1e-12 relative
@@ -31,6 +34,10 @@ skinIs()   # log, expected skin [m]: the log's 'Verlet skin' to 1e-12 relative
     v=$(grep -o 'Verlet skin [0-9.e+-]*' "$1" | head -1 | awk '{print $3}')
     "$DEM_PYTHON" -c "import sys; sys.exit(0 if abs(float('${v:-nan}') - $2) <= 1e-12*$2 else 1)" \
         || { echo "FAIL: Verlet skin ${v:-none} in $1, expected $2"; exit 1; }
+}
+subSteps()   # log: the sub-steps per DEM step of the stability report
+{
+    grep -o 'in [0-9]* sub-step(s)' "$1" | head -1 | awk '{print $2}'
 }
 sameClouds()   # case-a case-b label fields...: the clouds at $end bitwise equal field by field
 {              # (sorted by origId), and the particles moved (case a's time 0 to $end)
@@ -77,7 +84,12 @@ grep -q "3 species" "$log" || { echo "FAIL: N9 not read as a third species:"; gr
 grep -q "species 1(N9) without particles or injection: .* largest diameter in use, 0.0033" "$log" \
     || { echo "FAIL: no log line naming N9 as left out"; grep -i 'species' "$log" | head; exit 1; }
 skinIs "$log" 0.00033
-echo "unused N9 left out: skin 0.00033 m"
+nPlain=$(subSteps "$work/plain/log.demParticleFoam"); nUnused=$(subSteps "$log")
+[ -n "$nPlain" ] && [ "$nUnused" = "$nPlain" ] \
+    || { echo "FAIL: ${nUnused:-no} sub-steps with the unused N9, ${nPlain:-none} without"; exit 1; }
+! grep -E '(N9-|-N9:).*dashpot limit' "$log" \
+    || { echo "FAIL: a pair of the unused N9 in the time-step check (above)"; exit 1; }
+echo "unused N9 left out: skin 0.00033 m, $nUnused sub-steps as without it"
 
 sameClouds "$work/plain" "$work/unused" "with and without the unused N9" x U
 
@@ -93,9 +105,12 @@ printf '%s\n' 'injection
 runIn "$work/injected" blockMesh
 runIn "$work/injected" demParticleFoam
 skinIs "$work/injected/log.demParticleFoam" 0.0009
+nInjected=$(subSteps "$work/injected/log.demParticleFoam")
+[ "${nInjected:-0}" -ge $((3*nPlain)) ] \
+    || { echo "FAIL: ${nInjected:-no} sub-steps with N9 injected, not N9's (>= 3 x $nPlain)"; exit 1; }
 grep -q "species 2(N3 A3) without particles or injection" "$work/injected/log.demParticleFoam" \
     || { echo "FAIL: N3 and A3 (no particles, not injected) not reported as left out"; exit 1; }
-echo "injected N9 in use: skin 0.0009 m"
+echo "injected N9 in use: skin 0.0009 m, $nInjected sub-steps"
 
 [ "$np" -gt 1 ] || exit 0
 
