@@ -51,12 +51,16 @@ DRUM = os.path.join(ROOT, "tutorials", "rotatingCylinder")
 # scene: (particle diameter override or None, count, settle end, window end, fluid step)
 SCENES = {
     "drum300": dict(d=None, n=None, settle=0.5, end=1.3),
-    "drum20k": dict(d=1.5e-3, n=20000, settle=0.12, end=0.125, rotate=0.1),
+    # 0.02 s (20 fluid steps, the window of issue 10's own measurement): the start (reading
+    # 20,000 particles, Open MPI's, the halo's) is a fixed cost, which a 0.005 s window
+    # (5.9 s serially) weighed at about 8 % of the 2-rank wall time
+    "drum20k": dict(d=1.5e-3, n=20000, settle=0.12, end=0.14, rotate=0.1),
     # one fluid step (deltaT 0.001): 2,300 DEM steps of 200,000 particles
     "drum200k": dict(d=0.7e-3, n=200000, settle=0.1, end=0.101, rotate=0.08),
-    # 50 fluid steps, ending at a write time (writeInterval 0.1) so that the solver prints
-    # its DEM time, exchange share and balance; shorter, the start-up of mpirun weighs more
-    "pipe": dict(settle=0.4, end=0.5),
+    # 100 fluid steps of the coupled oscillation (0.2 s), ending at a write
+    # time (writeInterval 0.1) so that the solver prints its DEM time, exchange share and
+    # balance; shorter, the start of mpirun and of the coupling weighs more
+    "pipe": dict(settle=0.4, end=0.6),
 }
 
 
