@@ -405,9 +405,11 @@ TEST(DemStability, SubStepsFollowTheSpeciesInUse)
         nSub = r.nSubSteps;
         for (const auto& e : r.entries)
         {
-            if (!finesLeftOut) break;
-            EXPECT_EQ(e.pair.find("fines"), std::string::npos)
-                << "pair " << e.pair << " of an unused species checked";
+            if (finesLeftOut)
+            {
+                EXPECT_EQ(e.pair.find("fines"), std::string::npos)
+                    << "pair " << e.pair << " of an unused species checked";
+            }
         }
         for (int k = 0; k < 3000; ++k) sys.step();
         x = sys.particles().x;
