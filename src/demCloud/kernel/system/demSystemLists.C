@@ -167,6 +167,15 @@ void Foam::dem::demSystem::rebuild()
         return contactSprings{pairHist_[s], rollHist ? pairRoll_[s] : vec3::Zero(), 3};
     };
     bool byWalk = settings_.deterministicSum && !keysChanged_ && pendingPairs_.empty();
+    if (byWalk)
+    {
+        // one allocation each, not a doubling series (a copy per doubling,
+        // and fresh pages the system must map at every build)
+        std::size_t n = 0;
+        for (const demPairSlot& s : pairs_) n += s.hasHist;
+        oldWalk.reserve(n);
+        oldWalkSprings.reserve(n);
+    }
     for (std::size_t s = 0; s < pairs_.size() && byWalk; ++s)
     {
         if (!pairs_[s].hasHist) continue;
