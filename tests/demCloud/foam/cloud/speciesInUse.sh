@@ -87,7 +87,8 @@ skinIs "$log" 0.00033
 nPlain=$(subSteps "$work/plain/log.demParticleFoam"); nUnused=$(subSteps "$log")
 [ -n "$nPlain" ] && [ "$nUnused" = "$nPlain" ] \
     || { echo "FAIL: ${nUnused:-no} sub-steps with the unused N9, ${nPlain:-none} without"; exit 1; }
-! grep -E '(N9-|-N9:).*dashpot limit' "$log" \
+n9Pairs='(N9-|-N9:).*dashpot limit'   # the report's lines of N9's pairs (checked below to match)
+! grep -E "$n9Pairs" "$log" \
     || { echo "FAIL: a pair of the unused N9 in the time-step check (above)"; exit 1; }
 echo "unused N9 left out: skin 0.00033 m, $nUnused sub-steps as without it"
 
@@ -106,6 +107,8 @@ runIn "$work/injected" blockMesh
 runIn "$work/injected" demParticleFoam
 skinIs "$work/injected/log.demParticleFoam" 0.0009
 nInjected=$(subSteps "$work/injected/log.demParticleFoam")
+grep -qE "$n9Pairs" "$work/injected/log.demParticleFoam" \
+    || { echo "FAIL: the injected N9's pairs not in the time-step check (or the report's format changed)"; exit 1; }
 [ "${nInjected:-0}" -ge $((3*nPlain)) ] \
     || { echo "FAIL: ${nInjected:-no} sub-steps with N9 injected, not N9's (>= 3 x $nPlain)"; exit 1; }
 grep -q "species 2(N3 A3) without particles or injection" "$work/injected/log.demParticleFoam" \
