@@ -19,6 +19,7 @@ void Foam::dem::demNeighbourSearch::build
 )
 {
     const std::size_t N = p.size();
+    const std::size_t lastCount = pairs.size();
     pairs.clear();
 
     // storage indices ordered by (order key, stable id): the sums' order
@@ -121,7 +122,10 @@ void Foam::dem::demNeighbourSearch::build
     }
 
     const vec3 Lp = box.length();
-    pairs.reserve(std::size_t(7)*N);
+    // room for 7 slots per particle, or the last build's count and an
+    // eighth: a list that outgrows its room doubles it (push_back), so the
+    // room follows the count instead of the doublings
+    pairs.reserve(std::max(std::size_t(7)*N, lastCount + lastCount/8));
     // o (the row's particle) in increasing (key, id) (ordered; the storage
     // order if that is sorted) or in storage order, with the partners that
     // come after it; the pair is stored with a = the lower stable id (the

@@ -202,11 +202,20 @@ void Foam::dem::demSystem::rebuild()
 
     search_.build(P, skin_, settings_.periodic, pairs_, settings_.deterministicSum);
     const std::size_t np = pairs_.size();
-    pairKeys_.resize(np);
-    pairOrderKeys_.resize(np);
-    pairHist_.resize(np);
-    pairRoll_.assign(rollHist ? np : 0, vec3::Zero());
-    pairConst_.resize(np);
+    // the slot-indexed arrays grow to the count and an eighth, not by
+    // resize's doubling (up to twice the memory, depending on where the
+    // count falls): the memory the kernel keeps follows the list
+    const auto fitSlots = [](auto& v, std::size_t n)
+    {
+        if (v.capacity() < n) v.reserve(n + n/8);
+        v.resize(n);
+    };
+    fitSlots(pairKeys_, np);
+    fitSlots(pairOrderKeys_, np);
+    fitSlots(pairHist_, np);
+    fitSlots(pairRoll_, rollHist ? np : 0);
+    std::fill(pairRoll_.begin(), pairRoll_.end(), vec3::Zero());
+    fitSlots(pairConst_, np);
     std::vector<std::pair<particleId, particleId>> oldIds;
     if (!byWalk)
     {
