@@ -8,6 +8,7 @@ Description
 \*---------------------------------------------------------------------------*/
 #include "demSystem.H"
 #include "demErrors.H"
+#include "demPassProfile.H"
 
 #include <algorithm>
 #include <cmath>
@@ -94,6 +95,7 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
     for (std::size_t k0 = 0; k0 < np; k0 += block)
     {
         const std::size_t k1 = std::min(np, k0 + block);
+        DEM_PASS_START
         std::size_t nc = 0;
         for (std::size_t k = k0; k < k1; ++k)
         {
@@ -120,6 +122,7 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
             nc += inContact;
         }
         nContacts += nc;
+        DEM_PASS_END(filter)
         // geometry and the relative velocities of the contact points
         for (std::size_t j = 0; j < nc; ++j)
         {
@@ -145,6 +148,7 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
                 __builtin_prefetch(we + b);
             }
         }
+        DEM_PASS_END(geometry)
         // the law's roots of the overlap, and the contact points' velocities
         for (std::size_t j = 0; j < nc; ++j)
         {
@@ -156,6 +160,7 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
             vrelB[j] = v[a] - v[b] - (r[a]*w[a] + r[b]*w[b]).cross(n);
             vdB[j] = ve[a] - ve[b] - (r[a]*we[a] + r[b]*we[b]).cross(n);
         }
+        DEM_PASS_END(rootsAndVelocities)
         // the springs' step (rotation into the tangent plane: a division and
         // a root before the law's own)
         for (std::size_t j = 0; j < nc; ++j)
@@ -165,6 +170,7 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
             advanceSpring(h, nB[j], tangentialPart(vrelB[j], nB[j]), dtHist);
             hB[j] = h;
         }
+        DEM_PASS_END(springs)
         // the law, the rolling torque, the springs and the records
         for (std::size_t j = 0; j < nc; ++j)
         {
@@ -213,6 +219,7 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
                 records_.push_back(rec);
             }
         }
+        DEM_PASS_END(law)
         // scatter in list order: with the ordered list (deterministicSum)
         // each particle receives its contacts in increasing partner id
         for (std::size_t j = 0; j < nc; ++j)
@@ -229,8 +236,10 @@ void Foam::dem::demSystem::pairLoop(double dtHist)
                 t[b] -= MB[j];
             }
         }
+        DEM_PASS_END(scatter)
     }
     nContacts_ = nContacts;
+    DEM_PASS_COUNT(np, nContacts)
 }
 
 void Foam::dem::demSystem::pairForces(double dtHist)
