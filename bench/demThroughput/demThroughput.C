@@ -31,6 +31,12 @@ Usage
         [-prefetchFrom n]   (the kernel's prefetchMinParticles)
         [-orderKeys n]   (spatialSumOrder, new order keys every n steps;
                         default 0: the id order)
+        [-save FILE]   (the state at the end, in id order: positions,
+                        velocities and spins with 17 digits, for -start)
+        [-start FILE]  (start from a saved state instead of the lattice:
+                        the same N; the peers' scene gets the same state,
+                        without springs, as ours)
+        [-progress K]  (print the contacts per particle every K timed steps)
 \*---------------------------------------------------------------------------*/
 #include "demSystem.H"
 
@@ -126,6 +132,79 @@ void writeStl(const demTriSurface& s, const std::string& file)
     }
     os << "endsolid drum\n";
 }
+//- The state file of -save / -start: a header line "demThroughput state
+//  N R", then per particle, in id order: id x y z vx vy vz wx wy wz
+bool writeState(const std::string& file, const demSystem& sys, double R)
+{
+    const demParticles& P = sys.particles();
+    std::vector<std::size_t> byId(P.size());
+    for (std::size_t i = 0; i < byId.size(); ++i) byId[i] = i;
+    std::sort(byId.begin(), byId.end(),
+        [&](std::size_t i, std::size_t j) { return P.id[i] < P.id[j]; });
+    std::FILE* f = std::fopen(file.c_str(), "w");
+    if (!f)
+    {
+        std::fprintf(stderr, "-save %s: cannot write the file\n", file.c_str());
+        return false;
+    }
+    std::fprintf(f, "demThroughput state %zu %.17g\n", P.size(), R);
+    for (const std::size_t i : byId)
+    {
+        std::fprintf(f, "%llu", static_cast<unsigned long long>(P.id[i]));
+        for (const vec3* q : {&P.x[i], &P.v[i], &P.omega[i]})
+        {
+            std::fprintf(f, " %.17g %.17g %.17g", (*q)[0], (*q)[1], (*q)[2]);
+        }
+        std::fprintf(f, "\n");
+    }
+    const bool ok = std::fclose(f) == 0;
+    if (!ok) std::fprintf(stderr, "-save %s: write failed (disk full?)\n", file.c_str());
+    return ok;
+}
+
+//- Read a state written by writeState for N particles in a drum of radius R
+//  (another N or R: refused; ids must be 1..N in order)
+bool readState
+(
+    const std::string& file, long N, double R, std::vector<std::array<double, 9>>& state
+)
+{
+    std::ifstream in(file);
+    if (!in)
+    {
+        std::fprintf(stderr, "-start %s: cannot open the file\n", file.c_str());
+        return false;
+    }
+    std::string w1, w2;
+    long n = -1;
+    double r = 0;
+    if (!(in >> w1 >> w2 >> n >> r) || w1 != "demThroughput" || w2 != "state")
+    {
+        std::fprintf(stderr, "-start %s: not a state file of demThroughput -save\n",
+            file.c_str());
+        return false;
+    }
+    if (n != N || std::abs(r - R) > 1e-12*R)
+    {
+        std::fprintf(stderr, "-start %s: the state of %ld particles in a drum of radius %g m,"
+            " not of -n %ld (radius %g m)\n", file.c_str(), n, r, N, R);
+        return false;
+    }
+    state.assign(std::size_t(N), {});
+    for (long i = 0; i < N; ++i)
+    {
+        unsigned long long id = 0;
+        in >> id;
+        for (double& q : state[std::size_t(i)]) in >> q;
+        if (!in || id != static_cast<unsigned long long>(i + 1))
+        {
+            std::fprintf(stderr, "-start %s: line %ld: expected particle %ld with 9 numbers\n",
+                file.c_str(), i + 2, i + 1);
+            return false;
+        }
+    }
+    return true;
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -137,6 +216,8 @@ int main(int argc, char** argv)
     long prefetchFrom = -1;
     long orderKeys = 0;
     std::string wall = "cylinder", model = "hertzMindlin", ligDir;
+    std::string saveFile, startFile;
+    long progress = 0;
     for (int i = 1; i + 1 < argc; i += 2)
     {
         const std::string k = argv[i], v = argv[i + 1];
@@ -151,6 +232,9 @@ int main(int argc, char** argv)
         else if (k == "-ids") ids = v;
         else if (k == "-prefetchFrom") prefetchFrom = std::atol(v.c_str());
         else if (k == "-orderKeys") orderKeys = std::atol(v.c_str());
+        else if (k == "-save") saveFile = v;
+        else if (k == "-start") startFile = v;
+        else if (k == "-progress") progress = std::atol(v.c_str());
         else
         {
             std::fprintf(stderr, "unknown option %s\n", k.c_str());
@@ -257,20 +341,39 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "-ids %s: expected lattice or shuffled\n", ids.c_str());
         return 1;
     }
-    std::vector<std::array<double, 6>> init;
+    // the start: positions, velocities, spins
+    std::vector<std::array<double, 9>> init;
+    if (startFile.empty())
+    {
+        for (long i = 0; i < N; ++i)
+        {
+            const vec3 v(0.01*rnd(), 0.01*rnd(), 0.01*rnd());
+            sites[i] += 2e-4*d*vec3(rnd(), rnd(), rnd());   // break the lattice symmetry
+            init.push_back({{sites[i][0], sites[i][1], sites[i][2], v[0], v[1], v[2], 0, 0, 0}});
+        }
+    }
+    else if (ids != "lattice")
+    {
+        std::fprintf(stderr, "-start %s: only with -ids lattice (the file holds the ids)\n",
+            startFile.c_str());
+        return 1;
+    }
+    else if (!readState(startFile, N, R, init))
+    {
+        return 1;
+    }
     for (long i = 0; i < N; ++i)
     {
-        const vec3 v(0.01*rnd(), 0.01*rnd(), 0.01*rnd());
-        sites[i] += 2e-4*d*vec3(rnd(), rnd(), rnd());   // break the lattice symmetry
-        sys.addParticle(idOf[i], 0, d, sites[i], v);
-        init.push_back({{sites[i][0], sites[i][1], sites[i][2], v[0], v[1], v[2]}});
+        const auto& q = init[i];
+        sys.addParticle(idOf[i], 0, d, vec3(q[0], q[1], q[2]), vec3(q[3], q[4], q[5]),
+            vec3(q[6], q[7], q[8]));
     }
 
     if (!ligDir.empty())
     {
         writeStl(mesh, ligDir + "/drum.stl");
         std::ofstream da(ligDir + "/particles.data");
-        da.precision(12);
+        da.precision(17);
         da << "LIGGGHTS data file (demThroughput)\n\n" << N << " atoms\n1 atom types\n\n"
            << -R - 0.01 << ' ' << R + 0.01 << " xlo xhi\n"
            << -0.01 << ' ' << L + 0.01 << " ylo yhi\n"
@@ -284,7 +387,7 @@ int main(int argc, char** argv)
         for (long i = 0; i < N; ++i)
         {
             da << i + 1 << ' ' << init[i][3] << ' ' << init[i][4] << ' ' << init[i][5]
-               << " 0 0 0\n";
+               << ' ' << init[i][6] << ' ' << init[i][7] << ' ' << init[i][8] << '\n';
         }
         std::ofstream in(ligDir + "/in.drum");
         in  << "# LIGGGHTS 3.8 rotating drum, same scene as demThroughput -n " << N << "\n"
@@ -366,6 +469,11 @@ int main(int argc, char** argv)
             wSum += double(sys.nWallContacts());
             ++cN;
         }
+        if (progress > 0 && (k + 1) % progress == 0)
+        {
+            std::fprintf(stderr, "step %ld: %.3f contacts per particle\n", warmup + k + 1,
+                2*double(sys.nContacts())/double(N));
+        }
     }
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double cpu = cpuSeconds() - c0;
@@ -397,6 +505,7 @@ int main(int argc, char** argv)
             }
         }
     }
+    if (!saveFile.empty() && !writeState(saveFile, sys, R)) return 1;
     std::printf("RESULT code=demFoam wall=%s model=%s N=%ld steps=%ld seconds=%.4f "
         "cpuSeconds=%.4f psps=%.4e cpuPsps=%.4e ppContactsPerParticle=%.3f wallContactsPerParticle=%.3f "
         "kernelBytesPerParticle=%.1f peakRssBytesPerParticle=%.1f rebuilds=%zu lost=%zu R=%.4f slotsPerParticle=%.2f "

@@ -13,6 +13,14 @@ each with the spread (slowest/fastest). Every timed run is bound to the same
 core (--cpu; by default the faster of the cores in a short calibration that is
 printed): the cores of a shared virtual machine can differ in speed.
 
+The start: by default (--settle 10000) our kernel first runs the lattice fill for 10,000
+steps (0.1 s; not timed) in the faceted drum and saves the state, and every code's runs
+begin from that settled, rotating bed (positions, velocities and spins; no springs), then
+take --warmup steps before the timed ones. A bed straight from the lattice (--settle 0,
+the earlier benchmark) bounces for thousands of steps, so two sizes timed after the same
+number of steps sample different states (2.7 against 5.8 contacts per particle at 20,000
+and 200,000 after 1,000 steps), and the cost per particle-step compared them.
+
 Printed per size and code: particle-steps/s of the timed steps (wall clock;
 the peers report wall-clock loop times; per CPU-second where known), contacts per particle
 (particle-particle, sampled every 100 timed steps), our kernel's memory per
@@ -21,7 +29,7 @@ Ours also runs the linear spring-dashpot law of the tutorials (same scene).
 The benchmark is not part of the test suite.
 
 Usage (repository root):  . etc/bashrc && python3 bench/demThroughput/demThroughput.py
-    [--sizes 300 20000 200000] [--warmup 2000] [--steps S...] [--repeat 3]
+    [--sizes 300 20000 200000] [--warmup 2000] [--steps S...] [--settle S...] [--repeat 3]
     [--wall cylinder|mesh|both] [--no-linear] [--no-liggghts] [--no-lammps] [--out FILE]
     [--cpu auto|none|K]
 A full run at 200,000 particles takes about an hour on a 2-core machine:
@@ -79,11 +87,13 @@ def ensure_driver():
     return os.path.join(os.environ["FOAM_USER_APPBIN"], "demThroughput")
 
 
-def ours(exe, n, warmup, steps, wall, model, scenedir=None):
+def ours(exe, n, warmup, steps, wall, model, scenedir=None, start=None):
     cmd = [exe, "-n", str(n), "-warmup", str(warmup), "-steps", str(steps), "-wall", wall,
            "-model", model]
     if scenedir:
         cmd += ["-liggghts", scenedir]
+    if start:
+        cmd += ["-start", start]
     out, rss, _ = run(cmd)
     m = re.search(r"^RESULT (.*)$", out, re.M)
     r = dict(kv.split("=") for kv in m.group(1).split())
@@ -115,6 +125,10 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--sizes", type=int, nargs="+", default=[300, 20000, 200000])
     ap.add_argument("--warmup", type=int, default=2000)
+    ap.add_argument("--settle", type=int, nargs="+", default=[10000],
+                    help="steps of ours (not timed) from the lattice to the start state that "
+                         "every code's runs begin from (one value, or one per size; 0: the "
+                         "lattice itself)")
     ap.add_argument("--steps", type=int, nargs="+", default=None,
                     help="timed steps per size (default 20000/2000/500)")
     ap.add_argument("--wall", choices=["cylinder", "mesh", "both"], default="both")
@@ -132,6 +146,9 @@ def main():
     steps = args.steps or [20000 if n <= 1000 else 2000 if n <= 50000 else 500 for n in args.sizes]
     if len(steps) == 1:
         steps = steps * len(args.sizes)
+    settle = args.settle * len(args.sizes) if len(args.settle) == 1 else args.settle
+    if len(settle) != len(args.sizes) or min(settle) < 0:
+        raise SystemExit("--settle: one number >= 0, or one per size (%d)" % len(args.sizes))
     exe = ensure_driver()
     have_lig = not args.no_liggghts and ensure_package("liggghts", "liggghts")
     have_lmp = not args.no_lammps and ensure_package("lmp", "lammps")
@@ -159,8 +176,22 @@ def main():
             raise SystemExit("--cpu %d: not one of this process's cores %s" % (CPU, cores))
 
     rows = []
-    for n, s in zip(args.sizes, steps):
+    for n, s, st in zip(args.sizes, steps, settle):
         tmp = tempfile.mkdtemp(prefix="demThroughput%d_" % n)
+        start = None
+        if st > 0:
+            # the shared start: the lattice run on by ours (Hertz-Mindlin), saved with 17
+            # digits; every code's timed runs begin from it, without springs. It settles in the
+            # faceted drum (LIGGGHTS' STL): the facets lie inside the analytic cylinder of
+            # the other runs (by up to 0.04 d at 300 beads), so a bed that rests on them
+            # starts just clear of the cylinder, while one that rests on the cylinder would
+            # start deep in LIGGGHTS' facets.
+            start = os.path.join(tmp, "start.state")
+            t1 = time.time()
+            run([exe, "-n", str(n), "-warmup", "0", "-steps", str(st), "-wall", "mesh",
+                 "-save", start])
+            print("N=%d: start state after %d settling steps of ours (%.0f s, not timed)"
+                  % (n, st, time.time() - t1), flush=True)
         # our jobs and the peers' in one interleaved round
         jobs = [(w, "hertzMindlin") for w in walls]
         if not args.no_linear:
@@ -170,7 +201,8 @@ def main():
         for k in range(args.repeat):
             for j, (w, model) in enumerate(jobs):
                 # the first run writes the peers' scene (same warm-up and timed steps)
-                r = ours(exe, n, args.warmup, s, w, model, tmp if k == 0 and j == 0 else None)
+                r = ours(exe, n, args.warmup, s, w, model, tmp if k == 0 and j == 0 else None,
+                         start)
                 results.setdefault(r["code"], []).append(r)
             if have_lig:
                 r = peer("LIGGGHTS 3.8 (mesh)", ["liggghts", "-in", "in.drum", "-log", "none"], tmp, n)
@@ -184,6 +216,7 @@ def main():
             r["spread"] = min(q["psps"] for q in runs) / r["psps"]
             r["cpuPsps"] = max(q["cpuPsps"] for q in runs)
             r["runs"] = len(runs)
+            r["settle"] = st
             best[code] = r
             rows.append(r)
         for code in ("LIGGGHTS 3.8 (mesh)", "LAMMPS (cylinder)"):
@@ -202,14 +235,16 @@ def main():
         print("    (N=%d: %.0f s)" % (n, time.time() - t0), flush=True)
         shutil.rmtree(tmp, ignore_errors=True)
 
-    lines = ["| code | N | timed steps | particle-steps/s (fastest) | spread | ours/LIGGGHTS "
+    lines = ["| code | N | start | timed steps | particle-steps/s (fastest) | spread | ours/LIGGGHTS "
              "| ours/LAMMPS | particle-steps per CPU-s | pp contacts/particle "
              "| kernel memory [B/particle] | peak RSS [B/particle] |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
         ratio = r.get("ratio", {})
-        lines.append("| %s | %d | %d | %.3e | %.2f | %s | %s | %s | %.2f | %s | %.0f |" % (
-            r["code"], r["n"], r["steps"], r["psps"], r["spread"],
+        lines.append("| %s | %d | %s | %d | %.3e | %.2f | %s | %s | %s | %.2f | %s | %.0f |" % (
+            r["code"], r["n"],
+            "settled %d + %d" % (r["settle"], args.warmup) if r["settle"] else "lattice + %d" % args.warmup,
+            r["steps"], r["psps"], r["spread"],
             "%.2f" % ratio["LIGGGHTS 3.8 (mesh)"] if "LIGGGHTS 3.8 (mesh)" in ratio else "",
             "%.2f" % ratio["LAMMPS (cylinder)"] if "LAMMPS (cylinder)" in ratio else "",
             "%.3e" % r["cpuPsps"] if r["cpuPsps"] == r["cpuPsps"] else "",
