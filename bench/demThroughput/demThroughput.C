@@ -132,15 +132,24 @@ void writeStl(const demTriSurface& s, const std::string& file)
     }
     os << "endsolid drum\n";
 }
+
+//- Storage indices in increasing particle id (the state file's and the
+//  state hash's order)
+std::vector<std::size_t> idOrder(const demParticles& P)
+{
+    std::vector<std::size_t> byId(P.size());
+    for (std::size_t i = 0; i < byId.size(); ++i) byId[i] = i;
+    std::sort(byId.begin(), byId.end(),
+        [&](std::size_t i, std::size_t j) { return P.id[i] < P.id[j]; });
+    return byId;
+}
+
 //- The state file of -save / -start: a header line "demThroughput state
 //  N R", then per particle, in id order: id x y z vx vy vz wx wy wz
 bool writeState(const std::string& file, const demSystem& sys, double R)
 {
     const demParticles& P = sys.particles();
-    std::vector<std::size_t> byId(P.size());
-    for (std::size_t i = 0; i < byId.size(); ++i) byId[i] = i;
-    std::sort(byId.begin(), byId.end(),
-        [&](std::size_t i, std::size_t j) { return P.id[i] < P.id[j]; });
+    const std::vector<std::size_t> byId = idOrder(P);
     std::FILE* f = std::fopen(file.c_str(), "w");
     if (!f)
     {
@@ -489,11 +498,7 @@ int main(int argc, char** argv)
     std::uint64_t hash = 1469598103934665603ull;
     {
         const demParticles& P = sys.particles();
-        std::vector<std::size_t> byId(P.size());
-        for (std::size_t i = 0; i < byId.size(); ++i) byId[i] = i;
-        std::sort(byId.begin(), byId.end(),
-            [&](std::size_t i, std::size_t j) { return P.id[i] < P.id[j]; });
-        for (const std::size_t i : byId)
+        for (const std::size_t i : idOrder(P))
         {
             for (const vec3* q : {&P.x[i], &P.v[i], &P.omega[i]})
             {
