@@ -4,10 +4,13 @@
 # folder of its own (the normal build is not touched), runs the driver for each size and prints
 # per size the time-stamp cycles per particle-particle contact of each pass of the pair loop,
 # summed over the warm-up and the timed steps. The counter runs at a constant rate (not the
-# core's clock); the marks cost ~1-2 % of the loop.
+# core's clock). The marks cost under 1 % of a run: the profiled build against the normal one,
+# compareBuilds.sh NORMAL PROFILED 4 20000:2000:2000:::STATE (settled bed), gave 0.993 (medians
+# 0.992); keep the folder with DEM_PASS_PROFILE_DIR to compare it so (it holds bin/ and lib/).
 #
 # Usage: bench/demThroughput/passProfile.sh [N:STEPS:WARMUP[:SETTLE] ...]
-#   default 20000:2000:1000:10000 200000:300:1000:10000. SETTLE > 0: the runs start from the
+#   default 20000:2000:2000:10000 200000:500:2000:10000 (demThroughput.py's windows and
+#   start). SETTLE > 0: the runs start from the
 #   bed that the lattice fill becomes after SETTLE steps in the faceted drum (as
 #   demThroughput.py --settle; the settling run is not profiled, its state is kept in the build
 #   folder for later calls); 0 or left out: from the lattice. Runs bound to core
@@ -16,7 +19,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 . "$root/etc/bashrc"
-sizes=("$@"); [ ${#sizes[@]} -gt 0 ] || sizes=(20000:2000:1000:10000 200000:300:1000:10000)
+sizes=("$@"); [ ${#sizes[@]} -gt 0 ] || sizes=(20000:2000:2000:10000 200000:500:2000:10000)
 work=${DEM_PASS_PROFILE_DIR:-}
 if [ -z "$work" ]; then work=$(mktemp -d); trap 'rm -rf "$work"' EXIT; fi
 mkdir -p "$work/lib" "$work/bin"
